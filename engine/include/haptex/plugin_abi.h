@@ -1,0 +1,269 @@
+/* haptex plugin ABI — the only header a plugin needs (plus the optional C++ adapter plugin.hpp).
+ *
+ * A plugin is a shared library (CMake MODULE) that exports exactly one C symbol,
+ * `haptex_plugin_entry`, returning a table of plugin descriptors. Everything that crosses the
+ * boundary is plain C: fixed-size structs of doubles and ints, and function pointers. No C++
+ * exceptions, no STL types, no Bullet/Ceres/assimp types ever cross it.
+ *
+ * Conventions
+ *  - SI units everywhere; the unit is in the field name (`_m`, `_rad`, `_N`, `_Nm`, `_s`).
+ *  - Frames in names (monogram notation): `p_WC` is the position of C in world frame W;
+ *    `n_C_W` is a direction at C expressed in W. The world frame W has x to the right, y up
+ *    (away from the palm), z out of the hand plane. All motion happens in the x–y plane.
+ *  - Timestamp convention: a world view handed out at tick k describes the state after
+ *    physics step k−1 (tick 0 sees the initial state).
+ *
+ * Versioning: any change of layout in this file bumps HAPTEX_PLUGIN_ABI_VERSION. The host
+ * rejects a library whose `abi_version` or `scalar_size` differs from its own.
+ */
+#ifndef HAPTEX_PLUGIN_ABI_H
+#define HAPTEX_PLUGIN_ABI_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define HAPTEX_PLUGIN_ABI_VERSION 1u
+#define HAPTEX_PLUGIN_ENTRY_SYMBOL "haptex_plugin_entry"
+
+#define HAPTEX_NUM_FINGERS 2
+#define HAPTEX_JOINTS_PER_FINGER 3
+#define HAPTEX_MAX_CONTACTS 32
+#define HAPTEX_ERROR_MESSAGE_SIZE 512
+
+#if defined(_WIN32)
+#define HAPTEX_PLUGIN_EXPORT __declspec(dllexport)
+#else
+#define HAPTEX_PLUGIN_EXPORT __attribute__((visibility("default")))
+#endif
+
+/* ---------------------------------------------------------------- plain geometric types */
+
+typedef struct haptex_vec2 {
+  double x;
+  double y;
+} haptex_vec2;
+
+/* Planar pose X_AB: position of B's origin in A, and rotation of B relative to A about z. */
+typedef struct haptex_pose2 {
+  double x_m;
+  double y_m;
+  double theta_rad;
+} haptex_pose2;
+
+/* Planar twist: linear velocity of the body origin and angular velocity about z. */
+typedef struct haptex_twist2 {
+  double vx_m_s;
+  double vy_m_s;
+  double omega_rad_s;
+} haptex_twist2;
+
+/* ---------------------------------------------------------------- world view (read only) */
+
+typedef enum haptex_body_kind {
+  HAPTEX_BODY_NONE = 0,
+  HAPTEX_BODY_PALM = 1,
+  HAPTEX_BODY_OBJECT = 2,
+  HAPTEX_BODY_FINGER_LINK = 3
+} haptex_body_kind;
+
+typedef enum haptex_finger_id { HAPTEX_FINGER_LEFT = 0, HAPTEX_FINGER_RIGHT = 1 } haptex_finger_id;
+
+typedef enum haptex_tip_shape { HAPTEX_TIP_FLAT = 0, HAPTEX_TIP_ROUND = 1 } haptex_tip_shape;
+
+/* Identifies one body of the scene. For a finger link, `finger` and `link` (0 = proximal,
+ * 2 = distal, which carries the fingertip) say which; otherwise both are -1. */
+typedef struct haptex_body_ref {
+  int32_t kind; /* haptex_body_kind */
+  int32_t finger;
+  int32_t link;
+  int32_t reserved;
+} haptex_body_ref;
+
+/* Static description of one finger plus its current joint state.
+ * Kinematics: link i points along angle phi_i = base_W.theta_rad + q_0 + ... + q_i (measured
+ * from +x of W, counter-clockwise); joint i sits at the start of link i. The fingertip pad sits at
+ * the end of the distal link; its contact surface centre is `tip_offset_m` beyond the end of the
+ * distal link along the distal link's direction. A round tip's surface is a circular arc of
+ * radius `tip_radius_m` whose centre lies on the distal link's axis. */
+typedef struct haptex_finger_state {
+  haptex_pose2 X_WB;                                /* finger base (joint 0) in world */
+  double link_length_m[HAPTEX_JOINTS_PER_FINGER];   /* joint-to-joint, distal: joint to link end */
+  double link_mass_kg[HAPTEX_JOINTS_PER_FINGER];
+  double link_com_m[HAPTEX_JOINTS_PER_FINGER];      /* COM distance from the link's joint */
+  double q_min_rad[HAPTEX_JOINTS_PER_FINGER];
+  double q_max_rad[HAPTEX_JOINTS_PER_FINGER];
+  double q_rad[HAPTEX_JOINTS_PER_FINGER];
+  double qd_rad_s[HAPTEX_JOINTS_PER_FINGER];
+  double tau_applied_Nm[HAPTEX_JOINTS_PER_FINGER]; /* torque applied during the last step */
+  int32_t tip_shape;                                /* haptex_tip_shape */
+  int32_t reserved;
+  double tip_radius_m;                              /* round tip arc radius; 0 for flat */
+  double tip_offset_m;                              /* link end to tip surface centre */
+  double tip_half_width_m;                          /* half width of the tip pad across the link */
+  haptex_pose2 X_WT;                                /* tip frame: origin at the tip surface centre,
+                                                       x along the distal link (outward normal) */
+} haptex_finger_state;
+
+/* One contact point as Bullet resolved it during the last step.
+ * `n_W` is the unit contact normal pointing from body_b into body_a; the force on body_a is
+ * normal_force_N * n_W + tangential_force_N * t_W, where t_W = (-n_W.y, n_W.x). The force on
+ * body_b is the opposite. */
+typedef struct haptex_contact {
+  haptex_body_ref body_a;
+  haptex_body_ref body_b;
+  haptex_vec2 p_W_on_a; /* contact point on the surface of body_a, in W */
+  haptex_vec2 p_W_on_b;
+  double z_W_m;         /* out-of-plane coordinate of the contact point (diagnostic) */
+  haptex_vec2 n_W;
+  double normal_force_N;     /* >= 0, averaged over the tick's substeps */
+  double tangential_force_N; /* signed, along t_W, averaged over the tick's substeps */
+  double penetration_m;      /* > 0 means the surfaces overlap */
+} haptex_contact;
+
+typedef struct haptex_world_view {
+  uint32_t struct_size; /* sizeof(haptex_world_view) as the host compiled it */
+  uint32_t reserved;
+  uint64_t tick;
+  double time_s;
+  double time_step_s;
+  haptex_vec2 gravity_W_m_s2;
+  haptex_finger_state fingers[HAPTEX_NUM_FINGERS];
+  /* Ground-truth object state. Controllers that should not see the truth must not read it;
+   * planners get an estimate through their own input instead. */
+  haptex_pose2 X_WO;
+  haptex_twist2 V_WO;
+  double object_mass_kg;
+  double object_inertia_zz_kg_m2;
+  double palm_top_y_m; /* the palm's contact surface is the line y = palm_top_y_m */
+  int32_t num_contacts;
+  int32_t contacts_truncated; /* 1 when more contacts existed than HAPTEX_MAX_CONTACTS */
+  haptex_contact contacts[HAPTEX_MAX_CONTACTS];
+} haptex_world_view;
+
+/* ---------------------------------------------------------------- commands */
+
+typedef struct haptex_commands {
+  /* Joint torques for the next step, written (not accumulated) by the controller. */
+  double joint_torque_Nm[HAPTEX_NUM_FINGERS][HAPTEX_JOINTS_PER_FINGER];
+} haptex_commands;
+
+/* ---------------------------------------------------------------- randomness */
+
+/* The trial's seeded random stream. Plugins draw only from this; never from a global. */
+typedef struct haptex_rng {
+  void* context;
+  uint64_t (*next_u64)(void* context);
+  double (*uniform01)(void* context); /* [0, 1) */
+  double (*normal)(void* context);    /* standard normal */
+} haptex_rng;
+
+/* ---------------------------------------------------------------- per-kind step I/O */
+
+/* Controller: world view in, joint torques out. */
+typedef struct haptex_controller_input {
+  const haptex_world_view* view;
+  haptex_rng rng;
+} haptex_controller_input;
+
+/* A plugin may publish named scalar channels (written to timeseries.csv by the host).
+ * Names must be stable between create and destroy; the host reads `values` after every step. */
+#define HAPTEX_MAX_CHANNELS 32
+typedef struct haptex_channels {
+  int32_t count;
+  int32_t reserved;
+  const char* names[HAPTEX_MAX_CHANNELS]; /* "name_unit", e.g. "tip_force_left_N" */
+  double values[HAPTEX_MAX_CHANNELS];
+} haptex_channels;
+
+/* ---------------------------------------------------------------- parameters */
+
+typedef enum haptex_param_type {
+  HAPTEX_PARAM_NUMBER = 0, /* double */
+  HAPTEX_PARAM_INTEGER = 1,
+  HAPTEX_PARAM_BOOL = 2,
+  HAPTEX_PARAM_STRING = 3
+} haptex_param_type;
+
+/* A declared parameter. The host checks values against type and [min_value, max_value]
+ * before create; unknown parameter names are rejected with a "did you mean". */
+typedef struct haptex_param_decl {
+  const char* name;
+  int32_t type; /* haptex_param_type */
+  int32_t reserved;
+  double default_number;      /* default for NUMBER, INTEGER, BOOL (0/1) */
+  const char* default_string; /* default for STRING, else NULL */
+  double min_value;           /* inclusive; -INFINITY when unbounded */
+  double max_value;
+  const char* unit;           /* "N", "N/m", "rad", "" … */
+  const char* description;
+} haptex_param_decl;
+
+/* A resolved parameter value handed to create (one per declared parameter, in declaration
+ * order, defaults filled in). */
+typedef struct haptex_param_value {
+  const char* name;
+  double number;
+  const char* string; /* NULL unless type is STRING */
+} haptex_param_value;
+
+/* ---------------------------------------------------------------- errors */
+
+typedef enum haptex_status_code { HAPTEX_OK = 0, HAPTEX_ERROR = 1 } haptex_status_code;
+
+typedef struct haptex_error {
+  char message[HAPTEX_ERROR_MESSAGE_SIZE];
+} haptex_error;
+
+/* ---------------------------------------------------------------- descriptors */
+
+typedef enum haptex_plugin_kind {
+  HAPTEX_KIND_CONTROLLER = 1,
+  HAPTEX_KIND_PLANNER = 2,
+  HAPTEX_KIND_SENSOR = 3,
+  HAPTEX_KIND_ESTIMATOR = 4
+} haptex_plugin_kind;
+
+typedef struct haptex_plugin_descriptor {
+  uint32_t abi_version; /* HAPTEX_PLUGIN_ABI_VERSION the plugin was built with */
+  uint32_t scalar_size; /* sizeof(double) as the plugin saw it */
+  int32_t kind;         /* haptex_plugin_kind */
+  int32_t reserved;
+  const char* name;        /* unique dotted name, e.g. "haptex.controller.hold_impedance" */
+  const char* version;     /* semantic version of the plugin, e.g. "1.0.0" */
+  const char* description; /* one line */
+  const haptex_param_decl* params;
+  uint32_t num_params;
+  uint32_t reserved2;
+
+  /* Creates an instance. `values` has one entry per declared parameter. Returns NULL and
+   * fills `error` on failure. */
+  void* (*create)(const haptex_param_value* values, uint32_t num_values, haptex_error* error);
+  void (*destroy)(void* instance);
+  /* Called once before the first step of a trial. */
+  int32_t (*reset)(void* instance, const haptex_world_view* initial_view, haptex_error* error);
+  /* One tick. `input` and `output` depend on the kind: a controller gets
+   * (const haptex_controller_input*, haptex_commands*). Returns HAPTEX_OK or HAPTEX_ERROR. */
+  int32_t (*step)(void* instance, const void* input, void* output, haptex_error* error);
+  /* Optional (may be NULL): the named scalar channels the instance publishes. */
+  const haptex_channels* (*channels)(void* instance);
+} haptex_plugin_descriptor;
+
+typedef struct haptex_plugin_library {
+  uint32_t abi_version;
+  uint32_t scalar_size;
+  uint32_t num_descriptors;
+  uint32_t reserved;
+  const haptex_plugin_descriptor* const* descriptors;
+} haptex_plugin_library;
+
+typedef const haptex_plugin_library* (*haptex_plugin_entry_fn)(void);
+
+#ifdef __cplusplus
+} /* extern "C" */
+#endif
+
+#endif /* HAPTEX_PLUGIN_ABI_H */

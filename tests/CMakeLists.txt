@@ -1,0 +1,35 @@
+# One test executable per folder under tests/engine/ (and tests/integration/), built from every
+# *_test.cc in it. Labels let CI pick suites: ctest -L unit | integration | golden.
+
+# haptex_test_folder(<folder> LABEL <label> LIBS ...)
+function(haptex_test_folder folder)
+  cmake_parse_arguments(ARG "" "LABEL" "LIBS" ${ARGN})
+  file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc)
+  if(NOT _sources)
+    return()
+  endif()
+  string(REPLACE "/" "_" _name "test_${folder}")
+  add_executable(${_name} ${_sources})
+  target_link_libraries(${_name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
+  target_include_directories(${_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${_name} PRIVATE
+    HAPTEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    HAPTEX_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    HAPTEX_TEST_PLUGIN_DIR="${HAPTEX_TEST_PLUGIN_OUTPUT_DIR}"
+    HAPTEX_PLUGIN_DIR="${HAPTEX_PLUGIN_OUTPUT_DIR}")
+  haptex_target_defaults(${_name})
+  gtest_discover_tests(${_name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                       PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(plugins)
+
+haptex_test_folder(engine/core LABEL unit LIBS haptex::core)
+haptex_test_folder(engine/objects LABEL unit LIBS haptex::objects)
+haptex_test_folder(engine/world LABEL unit LIBS haptex::world)
+haptex_test_folder(engine/experiment LABEL unit LIBS haptex::experiment)
+haptex_test_folder(engine/plugin_host LABEL unit LIBS haptex::plugin_host)
+haptex_test_folder(engine/kinematics LABEL unit LIBS haptex::kinematics)
+haptex_test_folder(engine/runner LABEL unit LIBS haptex::runner)
+haptex_test_folder(integration LABEL integration LIBS haptex::runner)
+haptex_test_folder(golden LABEL golden LIBS haptex::runner)

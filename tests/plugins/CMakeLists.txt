@@ -1,0 +1,1 @@
+# Deliberately broken plugins (owned by the plugin_host work).
