@@ -33,3 +33,13 @@ haptex_test_folder(engine/kinematics LABEL unit LIBS haptex::kinematics)
 haptex_test_folder(engine/runner LABEL unit LIBS haptex::runner)
 haptex_test_folder(integration LABEL integration LIBS haptex::runner)
 haptex_test_folder(golden LABEL golden LIBS haptex::runner)
+
+# End-to-end suites run the real executable with the real plugins.
+get_property(_plugins GLOBAL PROPERTY HAPTEX_PLUGIN_TARGETS)
+get_property(_test_plugins GLOBAL PROPERTY HAPTEX_TEST_PLUGIN_TARGETS)
+foreach(_t test_integration test_golden)
+  if(TARGET ${_t})
+    target_link_libraries(${_t} PRIVATE nlohmann_json::nlohmann_json)
+    add_dependencies(${_t} haptex ${_plugins} ${_test_plugins})
+  endif()
+endforeach()

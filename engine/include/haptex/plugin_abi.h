@@ -139,6 +139,10 @@ typedef struct haptex_world_view {
   double object_mass_kg;
   double object_inertia_zz_kg_m2;
   double palm_top_y_m; /* the palm's contact surface is the line y = palm_top_y_m */
+  /* Out-of-plane state of the object, for checking the planar lock: its z position and the
+   * angle between its z axis and the world's z axis. Both stay 0 in a correct world. */
+  double object_z_m;
+  double object_tilt_rad;
   int32_t num_contacts;
   int32_t contacts_truncated; /* 1 when more contacts existed than HAPTEX_MAX_CONTACTS */
   haptex_contact contacts[HAPTEX_MAX_CONTACTS];
