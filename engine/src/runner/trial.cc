@@ -327,7 +327,7 @@ TrialSummary run_trial(const ExperimentConfig& config, const PluginRegistry& reg
   summary["sim_time_s"] = view.time_s;
   summary["wall_time_s"] = wall_s;
   summary["steps"] = tick;
-  summary["real_time_factor"] = wall_s > 0 ? view.time_s / wall_s : nullptr;
+  summary["real_time_factor"] = wall_s > 0 ? nlohmann::json(view.time_s / wall_s) : nlohmann::json(nullptr);
   summary["controller"] = {{"name", config.controller.name},
                            {"version", controller_plugin.descriptor->version}};
   // This trial type runs no phase machine: zero phases, bypasses and cycles is the truth.
@@ -347,8 +347,9 @@ TrialSummary run_trial(const ExperimentConfig& config, const PluginRegistry& reg
   hold["weight_N"] = weight_N;
   // Residual of the mean contact force against the weight: |mean(F_contacts) + m g| / (m |g|).
   hold["force_balance_rel_error"] =
-      balance_x.count && weight_N > 0 ? std::hypot(balance_x.mean(), balance_y.mean()) / weight_N
-                                      : nlohmann::json(nullptr);
+      balance_x.count && weight_N > 0
+          ? nlohmann::json(std::hypot(balance_x.mean(), balance_y.mean()) / weight_N)
+          : nlohmann::json(nullptr);
   summary["hold"] = hold;
   summary["object_max_drift_m"] = max_drift_m;
   summary["object_max_abs_z_m"] = max_abs_z_m;

@@ -1,0 +1,1 @@
+haptex_add_plugin(hold_impedance SOURCES hold_impedance_controller.cc)
