@@ -65,7 +65,8 @@ struct ExperimentConfig {
 ExperimentConfig load_experiment(const std::string& path,
                                  const std::vector<std::string>& overrides = {});
 
-// Same, from YAML text (for tests); `name_for_messages` stands in for the file name.
+// Same, from YAML text (for tests); `name_for_messages` stands in for the file name (messages,
+// source_path, and the folder that a relative `object.file` is found in).
 ExperimentConfig load_experiment_from_string(const std::string& yaml_text,
                                              const std::string& name_for_messages,
                                              const std::vector<std::string>& overrides = {});

@@ -1,0 +1,207 @@
+// The one list of every experiment field, by struct (private to the experiment module).
+//
+// visit_fields(v, s) calls v("key", field) once per field of s, in the order the resolved config
+// writes them. The YAML reader, the resolved-config writer and the lists of allowed keys in error
+// messages are all driven by these functions, so a field added here is read, written and
+// suggested everywhere at once. Keys are exactly the struct field names, except:
+//   - Pose2::theta_rad is `theta_deg` in the file (degrees there, radians in the struct);
+//   - ExperimentConfig::scene is flattened: world, hand and object sit at the top level;
+//   - `provenance` (top level) is accepted and ignored.
+// No YAML types here.
+#pragma once
+
+#include "core/scene.h"
+#include "experiment/experiment.h"
+
+#include <cstddef>
+#include <string_view>
+#include <utility>
+
+namespace haptex::experiment_detail {
+
+// A radian field that the file gives in degrees.
+struct Degrees {
+  double& rad;
+};
+
+// A top-level key that is accepted and ignored by the reader (the writer writes it separately).
+struct Ignored {};
+
+// Enum names as written in the file, and what to call the enum in "'x' is not a <noun>".
+template <class E>
+struct EnumNames;
+
+template <>
+struct EnumNames<TipShape> {
+  static constexpr std::string_view noun = "tip shape";
+  static constexpr std::pair<std::string_view, TipShape> values[] = {{"flat", TipShape::flat},
+                                                                     {"round", TipShape::round}};
+};
+
+template <>
+struct EnumNames<ObjectShape> {
+  static constexpr std::string_view noun = "shape";
+  static constexpr std::pair<std::string_view, ObjectShape> values[] = {
+      {"sphere", ObjectShape::sphere},
+      {"disc", ObjectShape::disc},
+      {"box", ObjectShape::box},
+      {"bar", ObjectShape::bar},
+      {"compound", ObjectShape::compound}};
+};
+
+template <>
+struct EnumNames<FeatureKind> {
+  static constexpr std::string_view noun = "feature kind";
+  static constexpr std::pair<std::string_view, FeatureKind> values[] = {
+      {"ridge", FeatureKind::ridge}, {"groove", FeatureKind::groove}};
+};
+
+template <>
+struct EnumNames<PrimitiveKind> {
+  static constexpr std::string_view noun = "part kind";
+  static constexpr std::pair<std::string_view, PrimitiveKind> values[] = {
+      {"sphere", PrimitiveKind::sphere},
+      {"cylinder", PrimitiveKind::cylinder},
+      {"box", PrimitiveKind::box}};
+};
+
+template <class E>
+std::string_view enum_name(E value) {
+  for (const auto& [name, v] : EnumNames<E>::values)
+    if (v == value) return name;
+  return "?";
+}
+
+// "sphere, disc, box, bar, compound"
+template <class E>
+std::string enum_list() {
+  std::string out;
+  for (const auto& [name, v] : EnumNames<E>::values) {
+    if (!out.empty()) out += ", ";
+    out += name;
+  }
+  return out;
+}
+
+template <class V>
+void visit_fields(V& v, Pose2& s) {
+  v("x_m", s.x_m);
+  v("y_m", s.y_m);
+  v("theta_deg", Degrees{s.theta_rad});
+}
+
+template <class V>
+void visit_fields(V& v, WorldConfig& s) {
+  v("time_step_s", s.time_step_s);
+  v("substeps", s.substeps);
+  v("gravity_m_s2", s.gravity_m_s2);
+  v("solver_iterations", s.solver_iterations);
+}
+
+template <class V>
+void visit_fields(V& v, TipConfig& s) {
+  v("shape", s.shape);
+  v("radius_m", s.radius_m);
+  v("half_width_m", s.half_width_m);
+  v("thickness_m", s.thickness_m);
+  v("stiffness_N_m", s.stiffness_N_m);
+  v("damping_N_s_m", s.damping_N_s_m);
+  v("friction", s.friction);
+}
+
+template <class V>
+void visit_fields(V& v, FingerConfig& s) {
+  v("base_W", s.base_W);
+  v("link_lengths_m", s.link_lengths_m);
+  v("link_masses_kg", s.link_masses_kg);
+  v("link_radius_m", s.link_radius_m);
+  v("joint_min_deg", s.joint_min_deg);
+  v("joint_max_deg", s.joint_max_deg);
+  v("initial_joint_deg", s.initial_joint_deg);
+  v("joint_damping_Nm_s_rad", s.joint_damping_Nm_s_rad);
+  v("link_friction", s.link_friction);
+  v("tip", s.tip);
+}
+
+template <class V>
+void visit_fields(V& v, PalmConfig& s) {
+  v("enabled", s.enabled);
+  v("width_m", s.width_m);
+  v("thickness_m", s.thickness_m);
+  v("top_y_m", s.top_y_m);
+  v("friction", s.friction);
+}
+
+template <class V>
+void visit_fields(V& v, HandConfig& s) {
+  v("palm", s.palm);
+  v("left", s.left);
+  v("right", s.right);
+}
+
+template <class V>
+void visit_fields(V& v, PrimitiveConfig& s) {
+  v("kind", s.kind);
+  v("radius_m", s.radius_m);
+  v("half_extents_m", s.half_extents_m);
+  v("half_depth_m", s.half_depth_m);
+  v("X_OP", s.X_OP);
+}
+
+template <class V>
+void visit_fields(V& v, SurfaceFeatureConfig& s) {
+  v("kind", s.kind);
+  v("angle_deg", s.angle_deg);
+  v("height_m", s.height_m);
+  v("width_m", s.width_m);
+}
+
+// The object mapping; the reader also accepts `file:` beside these keys (experiment file only).
+template <class V>
+void visit_fields(V& v, ObjectConfig& s) {
+  v("name", s.name);
+  v("shape", s.shape);
+  v("radius_m", s.radius_m);
+  v("size_m", s.size_m);
+  v("depth_m", s.depth_m);
+  v("features", s.features);
+  v("parts", s.parts);
+  v("mass_kg", s.mass_kg);
+  v("friction_static", s.friction_static);
+  v("friction_kinetic", s.friction_kinetic);
+  v("collision_margin_m", s.collision_margin_m);
+  v("X_WO", s.X_WO);
+}
+
+template <class V>
+void visit_fields(V& v, OutputConfig& s) {
+  v("timeseries_every_ticks", s.timeseries_every_ticks);
+}
+
+// PluginChoice is read and written by hand (plugin name with its location, raw params); its keys
+// are `plugin` and `params`.
+inline constexpr std::string_view kPluginChoiceKeys[] = {"plugin", "params"};
+
+template <class V>
+void visit_fields(V& v, ExperimentConfig& s) {
+  v("name", s.name);
+  v("description", s.description);
+  v("seed", s.seed);
+  v("duration_s", s.duration_s);
+  v("world", s.scene.world);
+  v("hand", s.scene.hand);
+  v("object", s.scene.object);
+  v("controller", s.controller);
+  v("output", s.output);
+  v("provenance", Ignored{});
+}
+
+// Types with a visit_fields() above (read and written as mappings).
+struct AnyFieldVisitor {
+  template <class F>
+  void operator()(std::string_view, F&&) {}
+};
+template <class T>
+concept HasFields = requires(AnyFieldVisitor& v, T& t) { visit_fields(v, t); };
+
+}  // namespace haptex::experiment_detail

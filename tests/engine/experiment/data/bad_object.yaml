@@ -1,0 +1,3 @@
+seed: 5
+object:
+  file: objects/bad_values.yaml

@@ -1,0 +1,3 @@
+seed: 1
+object:
+  file: objects/no_such_object.yaml

@@ -1,0 +1,3 @@
+seed: 6
+object:
+  file: objects/names_a_file.yaml

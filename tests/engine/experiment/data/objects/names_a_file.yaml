@@ -1,0 +1,2 @@
+file: square.yaml
+name: nested
