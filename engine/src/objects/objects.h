@@ -2,6 +2,15 @@
 // properties) and into the ground truth used for scoring (the cross-section contour where the
 // object meets the hand plane z = 0, its curvature along arc length, and its features).
 // Pure geometry: no Bullet, no YAML.
+//
+// Frames. O is the object frame of ObjectConfig::X_WO: for a sphere or disc (with or without
+// ridges) its origin is the centre of the round body, for a box or bar the centre of the box, for
+// a compound the frame the parts are given in. O is NOT moved to the centre of mass: the parts,
+// the contour and the features are all expressed in O, and ObjectGeometry::com_O says where the
+// centre of mass lies in O (exactly the origin for the symmetric primitives, slightly off it for a
+// ball with a ridge). The world must give the rigid body its centre of mass at com_O (for Bullet:
+// shift the compound's children by −com_O and place the body at X_WO · translate(com_O)), and it
+// must still report X_WO, the pose of O, not the pose of the centre of mass.
 #pragma once
 
 #include "core/scene.h"
@@ -13,12 +22,38 @@ namespace haptex {
 
 // A convex part of the object for collision, in the object frame O. A compound object (ball with
 // a ridge, say) has several; the world unites them in one rigid body.
+//
+// A ridge on a sphere or disc is a box part: radial extent from inside the round body (deep
+// enough that all of the box's inner corners, in 3-D, lie strictly inside it) to radius_m +
+// height_m, tangential size width_m, and half depth along z of depth_m / 2 on a disc (the ridge
+// runs across the whole disc) or width_m / 2 on a sphere (a ridge of square footprint).
 struct ObjectGeometry {
-  std::vector<PrimitiveConfig> parts;
-  double mass_kg = 0.0;
-  double inertia_zz_kg_m2 = 0.0;  // about the object origin, which is the centre of mass
-  double bounding_radius_m = 0.0; // max distance of any surface point from the origin
+  std::vector<PrimitiveConfig> parts;  // parts[0] is the round body when features are present,
+                                       // then one box per feature, in the order of `features`
+  double mass_kg = 0.0;                // total mass (ObjectConfig::mass_kg)
+  Vec2 com_O{};                        // centre of mass in O (uniform density over the union)
+  double inertia_zz_kg_m2 = 0.0;       // about the z axis through com_O
+  double bounding_radius_m = 0.0;      // max distance of any surface point (3-D) from O's origin
+  double volume_m3 = 0.0;              // volume of the union of the parts
 };
+
+// Mass properties of a union of parts, all centred on the plane z = 0 (uniform density).
+struct MassProperties {
+  double volume_m3 = 0.0;
+  Vec2 com_O{};
+  double inertia_zz_per_kg_m2 = 0.0;  // I_zz about com_O divided by the mass (radius of gyration²)
+};
+
+// Numeric volume integration of the union of `parts` with uniform density. The union's extent
+// along z over a point (x, y) is [−H, H] with H the largest half height of the parts there, so the
+// integral is a 2-D one; it is split along x and y at every part boundary and every curve where
+// the largest part changes, and each smooth piece is integrated with a cosine-mapped
+// Gauss–Legendre rule of `order` points (which also absorbs the square-root behaviour at a
+// sphere's rim). Converges spectrally: on a sphere order 8 gives 3e-5 relative and order 16
+// rounding level; on the ball with the paper's ridge order 48 (the default, ~3 ms) agrees with
+// orders 64 and 96 to ~1e-14 relative in volume and inertia.
+// @pre parts non-empty, every dimension > 0, order >= 2.
+MassProperties integrate_mass_properties(const std::vector<PrimitiveConfig>& parts, int order = 48);
 
 // A feature of the true contour (a corner, or the root/top of a ridge or groove).
 struct TrueFeature {
@@ -28,27 +63,59 @@ struct TrueFeature {
   Vec2 p_O{};                 // position in the object frame
   double turning_angle_rad = 0.0;  // signed turn of the tangent at the feature (> 0 convex)
   double width_m = 0.0;            // extent along the contour (0 for a sharp corner)
-  std::string label;               // "ridge_top_left", "corner", ...
+  // Labels: "corner" for a corner of a box or compound; on a ridge, in the order the contour meets
+  // them, "ridge_root_cw", "ridge_top_cw", "ridge_top_ccw", "ridge_root_ccw" (cw = the side at the
+  // smaller polar angle, ccw = the larger).
+  std::string label;
+  int source_feature = -1;            // index into ObjectConfig::features, -1 if none
+  double source_feature_width_m = 0.0;  // width_m of that surface feature (ridge width), else 0
+};
+
+// One exact piece of the contour: a straight segment or a counter-clockwise circular arc (the
+// union of convex parts has only convex arcs; its concave places are corners between pieces).
+struct ContourPiece {
+  enum class Kind { segment, arc };
+  Kind kind = Kind::segment;
+  double start_arc_length_m = 0.0;  // along the contour, same origin as the samples
+  double length_m = 0.0;
+  Vec2 start_O{};
+  Vec2 end_O{};
+  Vec2 centre_O{};                  // arc only
+  double radius_m = 0.0;            // arc only
+  double start_angle_rad = 0.0;     // arc only: polar angle of start_O about centre_O
+  double curvature_1_m = 0.0;       // 1 / radius_m on an arc, 0 on a segment
 };
 
 // The contour is closed, counter-clockwise, sampled uniformly in arc length. Curvature is
 // positive where the boundary is convex. At a sharp corner the curvature is a delta; the
 // samples there carry turning_angle / sample spacing, and the corner is listed in `features`.
+//
+// Sampling: N = round(perimeter / spacing_m) samples, sample_spacing_m = perimeter / N (within half
+// a sample of the request). Sample 0 is where the ray from O's origin along +x leaves the contour
+// (the outermost crossing), or, if the ray misses, the first piece end counter-clockwise after
+// angle 0. curvature_1_m[i] is the mean curvature over the sample's cell [s_i − Δs/2, s_i + Δs/2):
+// exactly 1/R inside arcs and 0 inside straight edges; a corner inside the cell adds
+// turning_angle / Δs. So Σ curvature_1_m[i] · Δs = 2π exactly (up to rounding) for any shape.
+// The normal at a sample that falls exactly on a corner is the one of the piece after it.
 struct TrueContour {
   std::vector<Vec2> points_O;
   std::vector<Vec2> normals_O;  // outward unit normals
   std::vector<double> arc_length_m;
   std::vector<double> curvature_1_m;
-  std::vector<TrueFeature> features;
-  double perimeter_m = 0.0;
+  std::vector<TrueFeature> features;  // every sharp corner, in order of arc length
+  std::vector<ContourPiece> pieces;   // the exact boundary, in order of arc length
+  double perimeter_m = 0.0;           // exact (sum of the pieces' analytic lengths)
   double sample_spacing_m = 0.0;
 };
 
 // @throws ConfigError when the description is geometrically impossible (for example a ridge
-// wider than the ball).
+// wider than the ball), when it asks for something not supported yet (a groove), or when a
+// compound's parts do not form one connected cross-section.
 ObjectGeometry build_object_geometry(const ObjectConfig& object);
 
 // Cross-section at z = 0, sampled every `spacing_m` (default 0.1 mm).
+// @throws ConfigError as build_object_geometry; std::invalid_argument if spacing_m <= 0 or gives
+// more than 10^8 samples.
 TrueContour true_contour(const ObjectConfig& object, double spacing_m = 1e-4);
 
 }  // namespace haptex
