@@ -133,7 +133,8 @@ std::string resolved_yaml(const ExperimentConfig& config,
   if (provenance.empty()) {
     out << YAML::Flow << YAML::BeginMap << YAML::EndMap;
   } else {
-    out << YAML::BeginMap;
+    // Block style explicitly: a flow manipulator used for an earlier value can otherwise stick.
+    out << YAML::Block << YAML::BeginMap;
     for (const auto& [key, value] : provenance) out << YAML::Key << key << YAML::Value << value;
     out << YAML::EndMap;
   }
