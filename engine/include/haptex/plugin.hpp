@@ -90,6 +90,17 @@ class Controller {
   virtual const haptex_channels* channels() { return nullptr; }
 };
 
+class Sensor {
+ public:
+  static constexpr haptex_plugin_kind kind = HAPTEX_KIND_SENSOR;
+  using Input = haptex_sensor_input;
+  using Output = haptex_sensor_output;
+  virtual ~Sensor() = default;
+  virtual void reset(const haptex_world_view& /*initial_view*/) {}
+  virtual void step(const Input& input, Output& output) = 0;
+  virtual const haptex_channels* channels() { return nullptr; }
+};
+
 namespace detail {
 
 inline void set_error(haptex_error* error, const char* what) noexcept {

@@ -173,6 +173,48 @@ typedef struct haptex_controller_input {
   haptex_rng rng;
 } haptex_controller_input;
 
+/* Exact shape query on the object's true geometry, provided by the host to sensors (the tactile
+ * model computes its image from geometry, not from Bullet's few contact points). */
+typedef struct haptex_shape_query {
+  void* context;
+  /* Signed distance (m) from a point given in the object frame O to the object's true surface:
+   * negative inside, positive outside. z is out of the hand plane (z = 0 is the plane). */
+  double (*signed_distance_m)(void* context, double x_O_m, double y_O_m, double z_O_m);
+} haptex_shape_query;
+
+/* Sensor: world view + shape query in, measurements out (channels and tactile frames). */
+typedef struct haptex_sensor_input {
+  const haptex_world_view* view;
+  haptex_rng rng;
+  haptex_shape_query object_shape;
+} haptex_sensor_input;
+
+#define HAPTEX_MAX_TACTILE_ELEMENTS 256
+
+/* One tactile image of one fingertip. Element (r, c) is at index r * cols + c. The array's own
+ * frame A lies on the pad surface: its origin at the pad centre (the tip frame T's origin), its
+ * u axis across the pad along the tip frame's y (in the hand plane), its v axis along z. Column c
+ * sits at u = (c - (cols - 1) / 2) * pitch_m, row r at v = (r - (rows - 1) / 2) * pitch_m. */
+typedef struct haptex_tactile_frame {
+  int32_t finger;   /* haptex_finger_id */
+  int32_t rows;
+  int32_t cols;
+  int32_t in_contact; /* 1 when the noise-free image has any load */
+  double pitch_m;
+  double pressure_Pa[HAPTEX_MAX_TACTILE_ELEMENTS];      /* measured: gain, noise, saturation, quantisation */
+  double pressure_true_Pa[HAPTEX_MAX_TACTILE_ELEMENTS]; /* noise-free ground truth */
+  double centroid_u_m;      /* contact location estimated from the measured image (NaN if none) */
+  double centroid_v_m;
+  double true_contact_u_m;  /* ground truth contact location in A (NaN if none) */
+  double total_force_N;     /* integral of the measured image */
+} haptex_tactile_frame;
+
+typedef struct haptex_sensor_output {
+  int32_t num_tactile;  /* frames written (0..HAPTEX_NUM_FINGERS) */
+  int32_t reserved;
+  haptex_tactile_frame tactile[HAPTEX_NUM_FINGERS];
+} haptex_sensor_output;
+
 /* A plugin may publish named scalar channels (written to timeseries.csv by the host).
  * Names must be stable between create and destroy; the host reads `values` after every step. */
 #define HAPTEX_MAX_CHANNELS 32
@@ -250,7 +292,8 @@ typedef struct haptex_plugin_descriptor {
   /* Called once before the first step of a trial. */
   int32_t (*reset)(void* instance, const haptex_world_view* initial_view, haptex_error* error);
   /* One tick. `input` and `output` depend on the kind: a controller gets
-   * (const haptex_controller_input*, haptex_commands*). Returns HAPTEX_OK or HAPTEX_ERROR. */
+   * (const haptex_controller_input*, haptex_commands*); a sensor gets
+   * (const haptex_sensor_input*, haptex_sensor_output*). Returns HAPTEX_OK or HAPTEX_ERROR. */
   int32_t (*step)(void* instance, const void* input, void* output, haptex_error* error);
   /* Optional (may be NULL): the named scalar channels the instance publishes. */
   const haptex_channels* (*channels)(void* instance);

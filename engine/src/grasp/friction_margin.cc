@@ -1,0 +1,185 @@
+// Friction margin under an external wrench: bisection over the cone erosion δ with one
+// feasibility LP per step.
+#include "grasp/friction_margin.h"
+
+#include "grasp/dense_simplex.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace haptex {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// widest cone tried when the grasp is infeasible at the actual friction: μ' = 1000 (wider
+// cones make the edge columns too badly scaled for the simplex; a grasp that needs more friction
+// than that is reported as needing infinite friction)
+const double kWidestHalfAngleRad = std::atan(1e3);
+
+struct LpProblem {
+  std::span<const GraspContact> contacts;
+  GraspMatrix G;
+  Eigen::Vector3d minus_w_ext;  // −w_ext with the torque divided by ρ
+  double f_min_N = 0.0;
+  double f_max_N = kInf;
+  std::array<double, kMaxGraspContacts> alpha_rad{};  // atan μ_i
+};
+
+struct LpOutcome {
+  bool feasible = false;
+  std::array<ContactForce2, kMaxGraspContacts> forces{};
+};
+
+// feasibility at erosion δ: variables [c+_i, c−_i]_i, surplus_i, (slack_i)
+LpOutcome feasible_at(const LpProblem& p, double delta_rad) {
+  const auto k = static_cast<Eigen::Index>(p.contacts.size());
+  const bool bounded = std::isfinite(p.f_max_N);
+  const Eigen::Index rows = 3 + k + (bounded ? k : 0);
+  const Eigen::Index cols = 2 * k + k + (bounded ? k : 0);
+  SimplexMatrix A = SimplexMatrix::Zero(rows, cols);
+  SimplexRhs b = SimplexRhs::Zero(rows);
+  std::array<double, kMaxGraspContacts> mu_eff{};
+
+  for (Eigen::Index i = 0; i < k; ++i) {
+    // the eroded cone of contact i and its two edge columns
+    const double half_angle =
+        std::clamp(p.alpha_rad[static_cast<size_t>(i)] - delta_rad, 0.0, kWidestHalfAngleRad);
+    const double mu = std::tan(half_angle);
+    mu_eff[static_cast<size_t>(i)] = mu;
+    A.block(0, 2 * i, 3, 1) = p.G.col(2 * i) + mu * p.G.col(2 * i + 1);
+    A.block(0, 2 * i + 1, 3, 1) = p.G.col(2 * i) - mu * p.G.col(2 * i + 1);
+    // f_min ≤ c+ + c−  (surplus)
+    A(3 + i, 2 * i) = 1.0;
+    A(3 + i, 2 * i + 1) = 1.0;
+    A(3 + i, 2 * k + i) = -1.0;
+    b(3 + i) = p.f_min_N;
+    // c+ + c− ≤ f_max  (slack)
+    if (bounded) {
+      A(3 + k + i, 2 * i) = 1.0;
+      A(3 + k + i, 2 * i + 1) = 1.0;
+      A(3 + k + i, 3 * k + i) = 1.0;
+      b(3 + k + i) = p.f_max_N;
+    }
+  }
+  b.head(3) = p.minus_w_ext;
+
+  SimplexSolution x;
+  const SimplexResult r = find_nonnegative_solution(A, b, &x);
+  LpOutcome out;
+  out.feasible = r.feasible;
+  if (r.feasible) {
+    for (Eigen::Index i = 0; i < k; ++i) {
+      const double c_plus = x(2 * i);
+      const double c_minus = x(2 * i + 1);
+      out.forces[static_cast<size_t>(i)] =
+          ContactForce2{c_plus + c_minus, mu_eff[static_cast<size_t>(i)] * (c_plus - c_minus)};
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+ObjectWrench gravity_wrench(double mass_kg, Vec2 gravity_W_m_s2, Vec2 p_WCm_m, Vec2 p_WR_m) {
+  const Vec2 f{mass_kg * gravity_W_m_s2.x, mass_kg * gravity_W_m_s2.y};
+  const double rx = p_WCm_m.x - p_WR_m.x;
+  const double ry = p_WCm_m.y - p_WR_m.y;
+  return ObjectWrench{f, rx * f.y - ry * f.x};
+}
+
+FrictionMargin friction_margin(std::span<const GraspContact> contacts, const ObjectWrench& w_ext,
+                               const FrictionMarginOptions& options) {
+  FrictionMargin out;
+  // validate without aborting: this runs inside the tick loop
+  if (contacts.empty() || contacts.size() > static_cast<size_t>(kMaxGraspContacts)) {
+    out.message = "expected 1 to kMaxGraspContacts (4) contacts";
+    return out;
+  }
+  if (!(options.f_min_N >= 0.0) || !(options.f_max_N >= options.f_min_N) ||
+      !(options.f_max_N > 0.0) || !std::isfinite(options.f_min_N)) {
+    out.message = "normal-force bounds must satisfy 0 <= f_min_N <= f_max_N, f_max_N > 0";
+    return out;
+  }
+  if (!(options.rho_m > 0.0) || !std::isfinite(options.rho_m) || !(options.tolerance_rad > 0.0)) {
+    out.message = "rho_m and tolerance_rad must be finite and > 0";
+    return out;
+  }
+  if (!std::isfinite(w_ext.f_W_N.x) || !std::isfinite(w_ext.f_W_N.y) ||
+      !std::isfinite(w_ext.tau_R_Nm)) {
+    out.message = "external wrench is not finite";
+    return out;
+  }
+  LpProblem p;
+  p.contacts = contacts;
+  double alpha_max_rad = 0.0;
+  for (size_t i = 0; i < contacts.size(); ++i) {
+    const GraspContact& c = contacts[i];
+    const double norm = std::hypot(c.n_C_W.x, c.n_C_W.y);
+    if (!std::isfinite(norm) || std::abs(norm - 1.0) > 1e-6 || !(c.mu >= 0.0) ||
+        !std::isfinite(c.p_WC_m.x) || !std::isfinite(c.p_WC_m.y)) {
+      out.message = "contact has a non-unit normal, a non-finite point or mu < 0 / NaN";
+      return out;
+    }
+    p.alpha_rad[i] = std::atan(c.mu);  // atan(+inf) = π/2 is fine
+    alpha_max_rad = std::max(alpha_max_rad, p.alpha_rad[i]);
+  }
+  p.G = grasp_matrix(contacts, options.p_WR_m, options.rho_m);
+  p.minus_w_ext = -Eigen::Vector3d(w_ext.f_W_N.x, w_ext.f_W_N.y, w_ext.tau_R_Nm / options.rho_m);
+  p.f_min_N = options.f_min_N;
+  p.f_max_N = options.f_max_N;
+  out.valid = true;
+  out.num_contacts = static_cast<int>(contacts.size());
+
+  auto solve = [&](double delta_rad) {
+    ++out.lp_solves;
+    return feasible_at(p, delta_rad);
+  };
+
+  // bracket δ*: feasible at lo, infeasible at hi
+  double lo_rad = 0.0;
+  double hi_rad = 0.0;
+  LpOutcome at_lo = solve(0.0);
+  if (at_lo.feasible) {
+    const LpOutcome frictionless = solve(alpha_max_rad);
+    if (frictionless.feasible) {  // no friction needed at all
+      lo_rad = hi_rad = alpha_max_rad;
+      at_lo = frictionless;
+    } else {
+      hi_rad = alpha_max_rad;
+    }
+  } else {
+    lo_rad = alpha_max_rad - kWidestHalfAngleRad;
+    at_lo = solve(lo_rad);
+    if (!at_lo.feasible) {  // no friction suffices
+      out.feasible = false;
+      out.mu_required = kInf;
+      out.margin_rad = -kInf;
+      for (auto& f : out.forces) f = ContactForce2{};
+      return out;
+    }
+    hi_rad = 0.0;
+  }
+
+  // bisect on δ, keeping the forces of the feasible end
+  while (hi_rad - lo_rad > options.tolerance_rad) {
+    const double mid_rad = 0.5 * (lo_rad + hi_rad);
+    if (mid_rad <= lo_rad || mid_rad >= hi_rad) break;  // bracket at rounding level
+    const LpOutcome at_mid = solve(mid_rad);
+    if (at_mid.feasible) {
+      lo_rad = mid_rad;
+      at_lo = at_mid;
+    } else {
+      hi_rad = mid_rad;
+    }
+  }
+
+  out.margin_rad = lo_rad;
+  out.feasible = lo_rad >= 0.0;
+  out.mu_required = std::tan(std::clamp(alpha_max_rad - lo_rad, 0.0, kPi / 2.0));
+  for (size_t i = 0; i < kMaxGraspContacts; ++i) {
+    out.forces[i] = i < contacts.size() ? at_lo.forces[i] : ContactForce2{};
+  }
+  return out;
+}
+
+}  // namespace haptex

@@ -1,0 +1,75 @@
+// Friction margin of a grasp under an external wrench such as gravity (SCIENCE §3.3, in the style
+// of Yoshikawa & Nagai 1991): how much of the available friction the grasp needs to hold the
+// object in equilibrium with bounded normal forces.
+//
+// Problem. Find the smallest friction μ' for which contact forces exist with
+//     G f = −w_ext,   |f_t,i| ≤ μ' f_n,i,   f_min ≤ f_n,i ≤ f_max,
+// G the grasp matrix of grasp_stability.h. μ'·f_n is bilinear, so the solver bisects on μ' and
+// solves one small feasibility LP per step (a dense phase-1 simplex, no allocation). Each contact
+// force is written on its two cone edges, f_i = c_i+ (n_i + μ' t_i) + c_i− (n_i − μ' t_i) with
+// c ≥ 0, which makes |f_t| ≤ μ' f_n exact; f_n = c+ + c− gets its bounds through a surplus and
+// a slack variable.
+//
+// Unequal coefficients. The bisection variable is an angle δ taken off every cone: contact i may
+// use the half-angle max(0, atan μ_i − δ). The margin is the largest feasible δ. With equal
+// coefficients μ (the usual case) this is exactly the problem above: μ_req = tan(atan μ − δ*)
+// is the minimal μ', and margin = atan μ − atan μ_req. With unequal ones μ_req is the coefficient
+// the most frictional contact needs; the margin is the same angular margin as Nguyen's
+// min_i (atan μ_i − β_i).
+//
+// Infeasible grasps. When the forces are impossible at the actual coefficients the solver keeps
+// widening the cones (δ < 0, up to μ' = 1000) so that μ_req still says how much friction would do
+// (and margin < 0); if even that fails, μ_req = +∞ and margin = −∞.
+#pragma once
+
+#include "grasp/grasp_stability.h"
+
+#include <array>
+#include <limits>
+#include <span>
+
+namespace haptex {
+
+// An external wrench on the object: force (N, in W) and torque about the reference point R
+// (N m, about +z).
+struct ObjectWrench {
+  Vec2 f_W_N{};
+  double tau_R_Nm = 0.0;
+};
+
+// Gravity on the object as an external wrench about R: f = m g, τ = (p_WCm − p_WR) × f.
+ObjectWrench gravity_wrench(double mass_kg, Vec2 gravity_W_m_s2, Vec2 p_WCm_m, Vec2 p_WR_m);
+
+struct FrictionMarginOptions {
+  double f_min_N = 0.0;  // lower bound on every normal force; [0, f_max_N]
+  double f_max_N = std::numeric_limits<double>::infinity();  // upper bound; (0, ∞]
+  Vec2 p_WR_m{};         // reference point of the torques (the one w_ext's torque is about), in W
+  double rho_m = 0.02;   // characteristic length scaling the torque row (conditioning only;
+                         // the answer does not depend on it); > 0
+  double tolerance_rad = 1e-12;  // bisection stops when the bracket on δ is this narrow; > 0
+};
+
+struct FrictionMargin {
+  bool valid = false;        // false: bad input or options (message says which)
+  const char* message = "";  // static text, empty when valid
+  // Equilibrium is possible with the actual coefficients (margin_rad ≥ 0).
+  bool feasible = false;
+  // Smallest friction needed (see the header comment); > μ when infeasible; +∞ when no friction
+  // suffices (for example the normal-force bounds cannot balance the wrench).
+  double mu_required = std::numeric_limits<double>::quiet_NaN();
+  // Angular friction margin δ*, rad: atan μ − atan μ_req for equal coefficients; < 0 when
+  // infeasible; −∞ when no friction suffices.
+  double margin_rad = std::numeric_limits<double>::quiet_NaN();
+  // Contact forces found at μ_req (one per contact, in input order): an equilibrium that uses
+  // the least friction. NaN when no friction suffices.
+  int num_contacts = 0;
+  std::array<ContactForce2, kMaxGraspContacts> forces{};
+  int lp_solves = 0;  // feasibility LPs solved
+};
+
+// Friction margin of `contacts` (1 ≤ k ≤ kMaxGraspContacts) holding the object against w_ext.
+// Never throws, never allocates.
+FrictionMargin friction_margin(std::span<const GraspContact> contacts, const ObjectWrench& w_ext,
+                               const FrictionMarginOptions& options = {});
+
+}  // namespace haptex
