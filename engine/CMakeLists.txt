@@ -32,6 +32,9 @@ haptex_module(world DEPS haptex::core haptex::objects PRIVATE_DEPS Bullet::Bulle
 haptex_module(plugin_host DEPS haptex::core haptex::experiment PRIVATE_DEPS ${CMAKE_DL_LIBS})
 haptex_module(experiment DEPS haptex::core PRIVATE_DEPS ${HAPTEX_YAML_TARGET})
 haptex_module(kinematics DEPS haptex::core Eigen3::Eigen)
+haptex_module(grasp DEPS haptex::core Eigen3::Eigen)
+haptex_module(phase DEPS haptex::core haptex::grasp)
+haptex_module(estimation DEPS haptex::core Eigen3::Eigen PRIVATE_DEPS Ceres::ceres)
 haptex_module(runner DEPS haptex::core haptex::objects haptex::world haptex::plugin_host
               haptex::experiment haptex::kinematics PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
