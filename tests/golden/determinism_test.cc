@@ -13,7 +13,7 @@ namespace {
 
 // FNV-1a of experiments/hold_ball.yaml's timeseries.csv (seed 1), Bullet 3.24 float64, GCC 12,
 // x86-64. Update with tools/update_golden after a deliberate physics or output change.
-constexpr uint64_t kHoldBallTimeseriesHash = 0x0ULL;
+constexpr uint64_t kHoldBallTimeseriesHash = 0x8f6b52d69cfb31acULL;
 
 std::string run_once(const std::string& tag) {
   const std::string dir = std::filesystem::temp_directory_path() /
