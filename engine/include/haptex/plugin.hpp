@@ -78,28 +78,24 @@ constexpr haptex_param_decl string_param(const char* name, const char* def,
                            description};
 }
 
-// Base classes per plugin kind. `channels()` may return published scalar channels.
-class Controller {
+// Base class of a plugin of one kind: `Input`/`Output` are the C structs the host passes to step
+// for that kind. `channels()` may return published scalar channels.
+template <haptex_plugin_kind Kind, class InputT, class OutputT>
+class PluginBase {
  public:
-  static constexpr haptex_plugin_kind kind = HAPTEX_KIND_CONTROLLER;
-  using Input = haptex_controller_input;
-  using Output = haptex_commands;
-  virtual ~Controller() = default;
+  static constexpr haptex_plugin_kind kind = Kind;
+  using Input = InputT;
+  using Output = OutputT;
+  virtual ~PluginBase() = default;
   virtual void reset(const haptex_world_view& /*initial_view*/) {}
   virtual void step(const Input& input, Output& output) = 0;
   virtual const haptex_channels* channels() { return nullptr; }
 };
 
-class Sensor {
- public:
-  static constexpr haptex_plugin_kind kind = HAPTEX_KIND_SENSOR;
-  using Input = haptex_sensor_input;
-  using Output = haptex_sensor_output;
-  virtual ~Sensor() = default;
-  virtual void reset(const haptex_world_view& /*initial_view*/) {}
-  virtual void step(const Input& input, Output& output) = 0;
-  virtual const haptex_channels* channels() { return nullptr; }
-};
+// Controller: world view in, joint torques out.
+using Controller = PluginBase<HAPTEX_KIND_CONTROLLER, haptex_controller_input, haptex_commands>;
+// Sensor: world view and shape query in, tactile frames and channels out.
+using Sensor = PluginBase<HAPTEX_KIND_SENSOR, haptex_sensor_input, haptex_sensor_output>;
 
 namespace detail {
 
