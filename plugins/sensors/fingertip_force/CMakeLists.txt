@@ -1,0 +1,1 @@
+haptex_add_plugin(fingertip_force SOURCES fingertip_force_sensor.cc)

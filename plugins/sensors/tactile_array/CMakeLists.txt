@@ -1,0 +1,1 @@
+haptex_add_plugin(tactile_array SOURCES tactile_array_sensor.cc)

@@ -1,0 +1,267 @@
+// haptex.sensor.tactile_array — an 8×8 tactile array on each fingertip pad (Okamura, Turner &
+// Cutkosky 1997 §4.2), from the contact force the physics applied and the object's exact shape:
+// Winkler pressure over the pad -> Boussinesq skin spread -> element averages -> gain, noise,
+// saturation, quantisation -> centroid, force and sharpness. The model is
+// haptex/tactile_model.hpp; README.md beside this file lists the parameters and channels.
+#include <haptex/plugin.hpp>
+#include <haptex/tactile_model.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace tac = haptex::tactile;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kMaxGap_m = 0.01;  // rays longer than this count as missing the object
+// A contact loads the array only if its point on the link lies within this distance of the pad's
+// surface (others are on the distal link's capsule), and an image is made only if the pad comes
+// this close to the object somewhere (Bullet reports contacts up to its collision margins).
+constexpr double kPadTolerance_m = 0.001;
+constexpr int kChannelsPerFinger = 10;
+
+// Channel names, per finger, in the order of the values written by step().
+constexpr const char* kChannelNames[HAPTEX_NUM_FINGERS][kChannelsPerFinger] = {
+    {"left_tactile_force_N", "left_tactile_force_true_N", "left_tactile_centroid_u_m",
+     "left_tactile_centroid_v_m", "left_tactile_true_contact_u_m", "left_tactile_sharpness",
+     "left_tactile_spread_u_m", "left_tactile_peak_Pa", "left_tactile_indentation_m",
+     "left_tactile_in_contact"},
+    {"right_tactile_force_N", "right_tactile_force_true_N", "right_tactile_centroid_u_m",
+     "right_tactile_centroid_v_m", "right_tactile_true_contact_u_m", "right_tactile_sharpness",
+     "right_tactile_spread_u_m", "right_tactile_peak_Pa", "right_tactile_indentation_m",
+     "right_tactile_in_contact"}};
+
+bool is_distal_link_of(const haptex_body_ref& b, int finger) {
+  return b.kind == HAPTEX_BODY_FINGER_LINK && b.finger == finger && b.link == HAPTEX_JOINTS_PER_FINGER - 1;
+}
+
+class TactileArraySensor : public haptex::plugin::Sensor {
+ public:
+  explicit TactileArraySensor(const haptex::plugin::Params& p)
+      : config_(make_config(p)), pad_half_depth_m_(p.number("pad_half_depth_m")), peak_fit_(p.boolean("peak_fit")) {
+    const std::string fingers = p.string("fingers");
+    if (fingers == "both") {
+      enabled_ = {true, true};
+    } else if (fingers == "left") {
+      enabled_ = {true, false};
+    } else if (fingers == "right") {
+      enabled_ = {false, true};
+    } else {
+      throw std::invalid_argument("fingers = '" + fingers + "'; violated constraint fingers in {both, left, right}");
+    }
+    if (config_.rows * config_.cols > HAPTEX_MAX_TACTILE_ELEMENTS)
+      throw std::invalid_argument("rows * cols = " + std::to_string(config_.rows * config_.cols) +
+                                  "; violated constraint rows * cols <= " +
+                                  std::to_string(HAPTEX_MAX_TACTILE_ELEMENTS));
+    const std::string problem = tac::validate(config_);
+    if (!problem.empty()) throw std::invalid_argument(problem);
+    for (int f = 0; f < HAPTEX_NUM_FINGERS; ++f) {
+      if (!enabled_[static_cast<size_t>(f)]) continue;
+      tips_[static_cast<size_t>(f)] = std::make_unique<Tip>(config_);
+      for (int k = 0; k < kChannelsPerFinger; ++k) {
+        channels_.names[channels_.count] = kChannelNames[f][k];
+        channels_.values[channels_.count] = kNaN;
+        ++channels_.count;
+      }
+    }
+  }
+
+  void reset(const haptex_world_view& /*initial_view*/) override {
+    for (int i = 0; i < channels_.count; ++i) channels_.values[i] = kNaN;
+  }
+
+  void step(const haptex_sensor_input& input, haptex_sensor_output& out) override {
+    if (input.object_shape.signed_distance_m == nullptr)
+      throw std::runtime_error("haptex.sensor.tactile_array needs the object's shape query, but "
+                               "input.object_shape.signed_distance_m is NULL");
+    if (config_.noise_Pa > 0.0 && input.rng.normal == nullptr)
+      throw std::runtime_error("haptex.sensor.tactile_array: noise_Pa > 0 but input.rng.normal is NULL");
+    const haptex_world_view& view = *input.view;
+    out.num_tactile = 0;
+    int channel = 0;
+    for (int f = 0; f < HAPTEX_NUM_FINGERS; ++f) {
+      Tip* tip = tips_[static_cast<size_t>(f)].get();
+      if (!tip) continue;
+      haptex_tactile_frame& frame = out.tactile[out.num_tactile++];
+      sense(input, view, f, *tip, frame, &channels_.values[channel]);
+      channel += kChannelsPerFinger;
+    }
+  }
+
+  const haptex_channels* channels() override { return &channels_; }
+
+ private:
+  struct Tip {
+    explicit Tip(const tac::ArrayConfig& c) : model(c), rays(model.grid_u(), model.grid_v()) {}
+    tac::ArrayModel model;
+    tac::PadRays rays;
+    std::array<tac::GridPoint, HAPTEX_MAX_CONTACTS> seeds{};
+  };
+
+  // Whether a point (x_T, y_T) of the distal link lies on the pad's surface (within tolerance).
+  static bool on_pad(const haptex_finger_state& finger, bool round, double x_T, double y_T) {
+    if (!round) return std::abs(x_T) <= kPadTolerance_m && std::abs(y_T) <= finger.tip_half_width_m + kPadTolerance_m;
+    const double R = finger.tip_radius_m;
+    const double r = std::hypot(x_T + R, y_T);
+    return std::abs(r - R) <= kPadTolerance_m && x_T + R > 0.0 &&
+           std::abs(std::atan2(y_T, x_T + R)) * R <= R * std::asin(std::min(1.0, finger.tip_half_width_m / R)) + kPadTolerance_m;
+  }
+
+  static std::array<double, HAPTEX_MAX_TACTILE_ELEMENTS> make_nan_block() {
+    std::array<double, HAPTEX_MAX_TACTILE_ELEMENTS> a;
+    a.fill(kNaN);
+    return a;
+  }
+
+  static tac::ArrayConfig make_config(const haptex::plugin::Params& p) {
+    tac::ArrayConfig c;
+    c.rows = static_cast<int>(p.integer("rows"));
+    c.cols = static_cast<int>(p.integer("cols"));
+    c.pitch_m = p.number("pitch_m");
+    c.element_fill = p.number("element_fill");
+    c.skin_depth_m = p.number("skin_depth_m");
+    c.winkler_stiffness_Pa_m = p.number("winkler_stiffness_Pa_m");
+    c.subsamples = static_cast<int>(p.integer("subsamples"));
+    c.kernel_radius_m = p.number("kernel_radius_m");
+    c.gain = p.number("gain");
+    c.noise_Pa = p.number("noise_Pa");
+    c.saturation_Pa = p.number("saturation_Pa");
+    c.bits = static_cast<int>(p.integer("bits"));
+    c.threshold_fraction = p.number("threshold_fraction");
+    return c;
+  }
+
+  void sense(const haptex_sensor_input& input, const haptex_world_view& view, int f, Tip& tip,
+             haptex_tactile_frame& frame, double* ch) {
+    const haptex_finger_state& finger = view.fingers[f];
+    const tac::Pose2d X_WT{finger.X_WT.x_m, finger.X_WT.y_m, finger.X_WT.theta_rad};
+    const tac::Pose2d X_WO{view.X_WO.x_m, view.X_WO.y_m, view.X_WO.theta_rad};
+    const bool round = finger.tip_shape == HAPTEX_TIP_ROUND && finger.tip_radius_m > 0.0;
+    tip.rays.set_shape(round, finger.tip_radius_m, finger.tip_half_width_m, pad_half_depth_m_);
+    tip.rays.set_pose(tac::relative_pose(X_WO, X_WT));
+
+    // the normal force this fingertip applied on the object, the contact points on the pad (as
+    // search seeds) and their force-weighted mean (the true contact location)
+    const double c = std::cos(X_WT.theta_rad), s = std::sin(X_WT.theta_rad);
+    double normal_force_N = 0.0, u_weighted = 0.0;  // over the contacts on the pad
+    int num_seeds = 0;
+    for (int i = 0; i < view.num_contacts && i < HAPTEX_MAX_CONTACTS; ++i) {
+      const haptex_contact& k = view.contacts[i];
+      const bool a_is_tip = is_distal_link_of(k.body_a, f) && k.body_b.kind == HAPTEX_BODY_OBJECT;
+      const bool b_is_tip = is_distal_link_of(k.body_b, f) && k.body_a.kind == HAPTEX_BODY_OBJECT;
+      if (!a_is_tip && !b_is_tip) continue;
+      const haptex_vec2 p_W = a_is_tip ? k.p_W_on_a : k.p_W_on_b;
+      const double dx = p_W.x - X_WT.x_m, dy = p_W.y - X_WT.y_m;
+      const double x_T = c * dx + s * dy, y_T = -s * dx + c * dy;
+      if (!on_pad(finger, round, x_T, y_T)) continue;
+      const double u = tip.rays.u_of_point_T(x_T, y_T);
+      tip.seeds[static_cast<size_t>(num_seeds++)] = tip.model.nearest_cell(u, k.z_W_m);
+      normal_force_N += k.normal_force_N;
+      u_weighted += k.normal_force_N * u;
+    }
+
+    tac::ContactSolution solution;
+    if (normal_force_N > 0.0) {
+      const haptex_shape_query& q = input.object_shape;
+      auto sdf = [&q](double x, double y, double z) { return q.signed_distance_m(q.context, x, y, z); };
+      const tac::Pose2d X_OT = tac::relative_pose(X_WO, X_WT);
+      if (std::isnan(sdf(X_OT.x_m, X_OT.y_m, 0.0)))
+        throw std::runtime_error("haptex.sensor.tactile_array: the object's shape query returned NaN");
+      auto gap = [&](int iu, int iv, double cutoff_m) { return tip.rays.gap_m(sdf, iu, iv, kMaxGap_m, cutoff_m); };
+      solution = tip.model.solve(gap, normal_force_N, tip.seeds.data(), num_seeds);
+      if (solution.status == tac::ContactSolution::Status::ok && solution.min_gap_m > kPadTolerance_m) {
+        tip.model.clear();  // the pad is nowhere near the surface: nothing to press on
+        solution.status = tac::ContactSolution::Status::no_surface;
+      }
+    } else {
+      tip.model.clear();
+    }
+
+    const tac::ArrayModel& model = tip.model;
+    const int ne = model.elements();
+    model.render(frame.pressure_true_Pa);
+    const haptex_rng& rng = input.rng;
+    model.measure(frame.pressure_true_Pa, frame.pressure_Pa, [&rng] { return rng.normal(rng.context); });
+    // elements beyond rows·cols are unused: NaN (a block copy, not 2 × 192 scalar stores)
+    const size_t tail = sizeof(double) * static_cast<size_t>(HAPTEX_MAX_TACTILE_ELEMENTS - ne);
+    std::memcpy(frame.pressure_Pa + ne, nan_block_.data(), tail);
+    std::memcpy(frame.pressure_true_Pa + ne, nan_block_.data(), tail);
+
+    double true_peak = 0.0;
+    for (int i = 0; i < ne; ++i) true_peak = std::max(true_peak, frame.pressure_true_Pa[i]);
+    const tac::Centroid centre = peak_fit_ ? model.peak_fit(frame.pressure_Pa) : model.centroid(frame.pressure_Pa);
+    const tac::ImageShape shape = model.shape(frame.pressure_Pa);
+
+    frame.finger = f;
+    frame.rows = model.rows();
+    frame.cols = model.cols();
+    frame.in_contact = true_peak > 0.0 ? 1 : 0;
+    frame.pitch_m = config_.pitch_m;
+    frame.centroid_u_m = centre.u_m;
+    frame.centroid_v_m = centre.v_m;
+    frame.true_contact_u_m = normal_force_N > 0.0 ? u_weighted / normal_force_N : kNaN;
+    frame.total_force_N = model.image_force_N(frame.pressure_Pa);
+
+    ch[0] = frame.total_force_N;
+    ch[1] = normal_force_N;
+    ch[2] = frame.centroid_u_m;
+    ch[3] = frame.centroid_v_m;
+    ch[4] = frame.true_contact_u_m;
+    ch[5] = frame.in_contact ? shape.peak_fraction : kNaN;
+    ch[6] = frame.in_contact ? shape.spread_u_m : kNaN;
+    ch[7] = shape.peak_Pa;
+    ch[8] = solution.status == tac::ContactSolution::Status::ok ? solution.indentation_m : kNaN;
+    ch[9] = frame.in_contact;
+  }
+
+  tac::ArrayConfig config_;
+  double pad_half_depth_m_ = 0.0;
+  bool peak_fit_ = false;
+  std::array<bool, HAPTEX_NUM_FINGERS> enabled_{};
+  std::array<std::unique_ptr<Tip>, HAPTEX_NUM_FINGERS> tips_{};
+  std::array<double, HAPTEX_MAX_TACTILE_ELEMENTS> nan_block_ = make_nan_block();
+  haptex_channels channels_{};
+};
+
+using haptex::plugin::bool_param;
+using haptex::plugin::integer_param;
+using haptex::plugin::number_param;
+using haptex::plugin::string_param;
+
+const haptex_param_decl kParams[] = {
+    integer_param("rows", 8, 1, 16, "", "elements along v (across the hand plane, along z)"),
+    integer_param("cols", 8, 1, 16, "", "elements along u (in the hand plane, across the pad)"),
+    number_param("pitch_m", 0.002, 1e-4, 0.01, "m", "element spacing"),
+    number_param("element_fill", 1.0, 0.05, 1.0, "", "sensing width of an element as a fraction of the pitch"),
+    number_param("skin_depth_m", 0.001, 1e-5, 0.01, "m", "depth d of the sensing elements below the skin surface"),
+    number_param("winkler_stiffness_Pa_m", 1.5e9, 1e6, 1e13, "Pa/m",
+                 "Winkler foundation stiffness k_w = E_eff / h of the skin"),
+    integer_param("subsamples", 3, 1, 32, "", "sub-grid cells per element per axis for pressure and stress"),
+    number_param("kernel_radius_m", 0.0, 0.0, 0.05, "m", "truncation radius of the skin kernel (0: 4 skin depths)"),
+    number_param("noise_Pa", 200.0, 0.0, 1e6, "Pa", "standard deviation of the additive Gaussian noise per element"),
+    number_param("gain", 1.0, 1e-3, 1e3, "", "element output per pascal of sub-surface stress"),
+    number_param("saturation_Pa", 1e5, 1.0, 1e9, "Pa", "output range is +-saturation_Pa"),
+    integer_param("bits", 12, 1, 24, "", "converter resolution over +-saturation_Pa"),
+    number_param("threshold_fraction", 0.05, 0.0, 0.99, "",
+                 "centroid weights are the element values minus this fraction of the peak, where positive"),
+    bool_param("peak_fit", false, "locate the contact by a 3-point parabolic peak fit instead of the centroid"),
+    string_param("fingers", "both", "which fingertips carry an array: both, left or right"),
+    number_param("pad_half_depth_m", 0.008, 1e-4, 0.1, "m", "half extent of the pad along z (the world's pad is 16 mm deep)"),
+};
+
+const haptex_plugin_descriptor kTactileArray = haptex::plugin::describe<TactileArraySensor>(
+    "haptex.sensor.tactile_array", "1.0.0",
+    "tactile array per fingertip: Winkler pressure from the exact shape, Boussinesq skin, noisy quantised image",
+    kParams);
+
+}  // namespace
+
+HAPTEX_PLUGIN_LIBRARY(&kTactileArray)
