@@ -22,6 +22,12 @@ struct Vec2 {
   double y = 0.0;
 };
 
+struct Vec3 {
+  double x = 0.0;
+  double y = 0.0;
+  double z = 0.0;
+};
+
 // Planar pose X_AB of frame B in frame A.
 struct Pose2 {
   double x_m = 0.0;
@@ -76,7 +82,9 @@ struct HandConfig {
 };
 
 // A primitive part of an object, in the object frame O (z out of the hand plane).
-enum class PrimitiveKind { sphere, cylinder, box };
+// convex_hull: the convex hull of `points_O` (object frame O, 3-D; not centred on z = 0 in
+// general). Produced from mesh objects (ObjectShape::mesh); the world builds a btConvexHullShape.
+enum class PrimitiveKind { sphere, cylinder, box, convex_hull };
 
 struct PrimitiveConfig {
   PrimitiveKind kind = PrimitiveKind::sphere;
@@ -84,6 +92,8 @@ struct PrimitiveConfig {
   Vec2 half_extents_m{0.0, 0.0};       // box half sizes in the plane
   double half_depth_m = 0.0;           // half size along z (box, cylinder)
   Pose2 X_OP;                          // part pose in the object frame
+  std::vector<Vec3> points_O;          // convex_hull only: the points, in the part frame P
+                                       // (X_OP applied in the plane, like the other kinds)
 };
 
 // A feature added on the surface of a round object (sphere or disc).
@@ -96,7 +106,27 @@ struct SurfaceFeatureConfig {
   double width_m = 0.004;    // tangential width; (0, radius)
 };
 
-enum class ObjectShape { sphere, disc, box, bar, compound };
+enum class ObjectShape { sphere, disc, box, bar, compound, mesh };
+
+// Mesh geometry (ObjectShape::mesh), read by the geometry module (assimp). The mesh's own frame is
+// the object frame O: its z = 0 plane is the hand plane.
+enum class MeshUnits { m, cm, mm };
+// hull: one convex hull of the whole mesh (for convex objects); decomposition: one convex hull per
+// object/group/mesh of the file itself (a file that is already a convex decomposition); file: one
+// convex hull per object/group of `collision_file` (e.g. a V-HACD collision_vhacd.obj).
+enum class MeshCollision { hull, decomposition, file };
+
+struct MeshConfig {
+  std::string file;                 // the mesh; resolved by the loader (relative to the object file)
+  double scale = 1.0;               // multiplies the file's coordinates (after `units`); (0, 1e3]
+  MeshUnits units = MeshUnits::m;   // the file's unit (mm: coordinates ×0.001)
+  MeshCollision collision = MeshCollision::hull;
+  std::string collision_file;       // collision: file only (written `collision: file:<path>`)
+  double scale_to_m() const {
+    const double unit = units == MeshUnits::mm ? 1e-3 : units == MeshUnits::cm ? 1e-2 : 1.0;
+    return scale * unit;
+  }
+};
 
 struct ObjectConfig {
   std::string name = "ball";
@@ -106,6 +136,7 @@ struct ObjectConfig {
   double depth_m = 0.03;              // extent along z for disc, box, bar
   std::vector<SurfaceFeatureConfig> features;  // sphere / disc only
   std::vector<PrimitiveConfig> parts;          // compound only
+  MeshConfig mesh;                             // mesh only
   double mass_kg = 0.03;              // (0, 10]
   double friction_static = 1.0;       // μs; [0, 10]
   double friction_kinetic = 1.0;      // μk <= μs

@@ -104,6 +104,8 @@ inline double half_height(const PartSection& s, Vec2 p_O) {
       const double qy = std::abs(dot(d, perp(s.axis_x_O)));
       return (qx < s.half_extents_m.x && qy < s.half_extents_m.y) ? s.half_depth_m : 0.0;
     }
+    case PrimitiveKind::convex_hull:  // never reaches the 2-D code (mesh objects have their own)
+      return 0.0;
   }
   return 0.0;
 }

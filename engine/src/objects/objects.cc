@@ -3,6 +3,7 @@
 
 #include "core/errors.h"
 #include "objects/geometry2d.h"
+#include "objects/mesh_object.h"
 #include "objects/union_boundary.h"
 
 #include <algorithm>
@@ -35,6 +36,12 @@ double ridge_half_angle_rad(double radius_m, double width_m) {
 
 // Every problem found in the description, one per line, "key.path: what; what is allowed".
 std::vector<std::string> validate(const ObjectConfig& o) {
+  if (o.shape == ObjectShape::mesh) {
+    std::vector<std::string> problems = validate_mesh(o);
+    if (!o.features.empty()) problems.push_back("object.features: surface features need a sphere or a disc; this object is a mesh");
+    if (!o.parts.empty()) problems.push_back("object.parts: only a compound object has parts");
+    return problems;
+  }
   std::vector<std::string> problems;
   const bool round = o.shape == ObjectShape::sphere || o.shape == ObjectShape::disc;
   if (!positive(o.mass_kg)) problems.push_back("object.mass_kg: must be > 0 (got " + num(o.mass_kg) + ")");
@@ -75,6 +82,10 @@ std::vector<std::string> validate(const ObjectConfig& o) {
                                ", " + num(p.half_extents_m.y) + ")");
           if (!positive(p.half_depth_m))
             problems.push_back(key + ".half_depth_m: must be > 0 (got " + num(p.half_depth_m) + ")");
+          break;
+        case PrimitiveKind::convex_hull:
+          problems.push_back(key + ".kind: convex_hull parts come from mesh objects (shape: mesh); "
+                                   "not supported in a compound yet");
           break;
       }
     }
@@ -171,6 +182,8 @@ BuiltParts build_parts(const ObjectConfig& o) {
     case ObjectShape::compound:
       for (const PrimitiveConfig& p : o.parts) add(p, -1);
       break;
+    case ObjectShape::mesh:  // built by build_mesh_geometry
+      break;
   }
   return out;
 }
@@ -195,6 +208,10 @@ double bounding_radius_3d(const std::vector<PrimitiveConfig>& parts) {
       case PrimitiveKind::box:
         for (Vec2 c : s.corners_O) r = std::max(r, std::hypot(norm(c), p.half_depth_m));
         break;
+      case PrimitiveKind::convex_hull:
+        for (const Vec3& q : p.points_O)
+          r = std::max(r, std::hypot(norm(s.centre_O) + std::hypot(q.x, q.y), q.z));
+        break;
     }
   }
   return r;
@@ -203,6 +220,10 @@ double bounding_radius_3d(const std::vector<PrimitiveConfig>& parts) {
 }  // namespace
 
 ObjectGeometry build_object_geometry(const ObjectConfig& object) {
+  if (object.shape == ObjectShape::mesh) {
+    (void)checked_parts(object);
+    return build_mesh_geometry(object);
+  }
   const BuiltParts built = checked_parts(object);
   ObjectGeometry g;
   g.parts = built.parts;
@@ -285,6 +306,11 @@ std::pair<size_t, double> find_start(const std::vector<BoundaryPiece>& loop) {
 TrueContour true_contour(const ObjectConfig& object, double spacing_m) {
   if (!(spacing_m > 0.0) || !std::isfinite(spacing_m))
     throw std::invalid_argument("true_contour: spacing_m must be > 0 (got " + num(spacing_m) + ")");
+  if (object.shape == ObjectShape::mesh) {
+    (void)checked_parts(object);
+    if (spacing_m < 1e-6) throw std::invalid_argument("true_contour: spacing_m below 1 um for a mesh");
+    return mesh_true_contour(object, spacing_m);
+  }
   const BuiltParts built = checked_parts(object);
   std::vector<BoundaryPiece> loop = union_boundary(built.parts);
 

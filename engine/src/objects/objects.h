@@ -118,4 +118,38 @@ ObjectGeometry build_object_geometry(const ObjectConfig& object);
 // more than 10^8 samples.
 TrueContour true_contour(const ObjectConfig& object, double spacing_m = 1e-4);
 
+// Signed distance (m) from the point (x_O, y_O, z_O), given in the object frame O (z out of the
+// hand plane), to the surface of the union of geometry.parts: negative inside, positive outside.
+// Each part is exact: a sphere (centre at its X_OP position, z = 0), a cylinder with axis z
+// (radius_m, |z| <= half_depth_m) and a box (half_extents_m in the part's rotated x–y axes,
+// |z| <= half_depth_m), every part centred on z = 0 with its planar pose X_OP. The union takes the
+// minimum over the parts, which is
+//  - exact outside the object (the distance to a union of sets is the minimum of the distances),
+//  - exact on the surface (zero there) and of the right sign everywhere,
+//  - only a bound inside: its magnitude is the depth below the surface of the part that reaches
+//    deepest, which can be less than the true depth below the union's surface where parts
+//    overlap (the value is >= the true signed distance; it is still 1-Lipschitz, so sphere
+//    tracing on it never steps across the surface from either side).
+// Implemented in signed_distance.cc. Pure, allocation free, safe to call from the tick loop.
+// Convex-hull parts (mesh objects) are not supported yet and are left out of the minimum (+inf),
+// so a mesh object is invisible to this distance. With no parts at all it is +inf.
+double signed_distance_m(const ObjectGeometry& geometry, double x_O, double y_O, double z_O);
+
+// The same function with each part's rotation precomputed (no trigonometry per query): what a
+// shape query called thousands of times per tick should hold. Copies the parts it needs.
+class ObjectDistanceField {
+ public:
+  explicit ObjectDistanceField(const ObjectGeometry& geometry);
+  // Identical to signed_distance_m(geometry, x_O, y_O, z_O) up to rounding.
+  double signed_distance_m(double x_O, double y_O, double z_O) const;
+
+ private:
+  struct Part {
+    PrimitiveConfig config;
+    double cos_theta = 1.0;
+    double sin_theta = 0.0;
+  };
+  std::vector<Part> parts_;
+};
+
 }  // namespace haptex

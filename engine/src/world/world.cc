@@ -42,6 +42,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -470,6 +471,96 @@ void World::Impl::build_palm() {
   world->addRigidBody(palm.get(), kGroupPalm, kMaskPalm);
 }
 
+// A convex-hull part (mesh objects). Steps:
+//  1. the exact hull's vertices (btConvexHullComputer);
+//  2. more than kClusterTarget of them (a scanned mesh has thousands): grid clustering, keeping
+//     in each cell the vertex farthest from the centroid, with the cell grown until at most
+//     kClusterTarget remain (cells of ~2 mm on a 66 mm can: the surface moves by ~c²/8R, 0.02 mm);
+//  3. the hull's faces moved inward by the margin (btConvexHullComputer's shrink), which Bullet
+//     adds back outside, so the collision surface is the hull itself with margin-rounded edges;
+//  4. only if that still has more than kMaxHullVertices vertices, btShapeHull (its vertices are
+//     support points in ~42 directions: measured 1.2 mm inside a 23 mm icosphere, hence last).
+namespace {
+
+constexpr size_t kClusterTarget = 600;
+constexpr int kMaxHullVertices = 4096;
+
+std::vector<double> cluster_points(const btAlignedObjectArray<btVector3>& v) {
+  btVector3 lo = v[0], hi = v[0], centroid(0, 0, 0);
+  for (int i = 0; i < v.size(); ++i) {
+    lo.setMin(v[i]);
+    hi.setMax(v[i]);
+    centroid += v[i];
+  }
+  centroid /= static_cast<double>(v.size());
+  double cell = (hi - lo).length() / 64.0;
+  std::vector<double> out;
+  for (int round = 0; round < 60; ++round, cell *= 1.2) {
+    std::map<std::array<long, 3>, int> best;  // cell -> index of the farthest vertex
+    for (int i = 0; i < v.size(); ++i) {
+      const btVector3 q = (v[i] - lo) / cell;
+      const std::array<long, 3> key{std::lround(std::floor(q.x())), std::lround(std::floor(q.y())),
+                                    std::lround(std::floor(q.z()))};
+      auto [it, inserted] = best.emplace(key, i);
+      if (!inserted && (v[i] - centroid).length2() > (v[it->second] - centroid).length2()) it->second = i;
+    }
+    if (best.size() > kClusterTarget && round + 1 < 60) continue;
+    for (const auto& [key, i] : best) out.insert(out.end(), {v[i].x(), v[i].y(), v[i].z()});
+    break;
+  }
+  return out;
+}
+
+std::unique_ptr<btConvexHullShape> make_hull_shape(const PrimitiveConfig& p, double margin,
+                                                   bool child, const std::string& where) {
+  const size_t n = p.points_O.size();
+  if (n < 4) throw ConfigError(where + ": a convex hull needs at least 4 points (got " + std::to_string(n) + ")");
+  std::vector<double> coords;
+  coords.reserve(3 * n);
+  for (const Vec3& q : p.points_O) {
+    if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
+      throw ConfigError(where + ": a convex hull point is not finite");
+    coords.insert(coords.end(), {q.x, q.y, q.z});
+  }
+  constexpr int kStride = static_cast<int>(3 * sizeof(double));
+  btConvexHullComputer computer;
+  if (computer.compute(coords.data(), kStride, static_cast<int>(n), 0.0, 0.0) < 0.0 ||
+      computer.vertices.size() < 4)
+    throw ConfigError(where + ": the convex hull of its " + std::to_string(n) + " points is degenerate");
+  if (static_cast<size_t>(computer.vertices.size()) > kClusterTarget) {
+    coords = cluster_points(computer.vertices);
+  } else {
+    coords.clear();
+    for (int i = 0; i < computer.vertices.size(); ++i)
+      coords.insert(coords.end(), {computer.vertices[i].x(), computer.vertices[i].y(), computer.vertices[i].z()});
+  }
+  const double shrunk = computer.compute(coords.data(), kStride, static_cast<int>(coords.size() / 3), margin, 0.5);
+  if (shrunk < 0.0 || computer.vertices.size() < 4)
+    throw ConfigError(where + ": the convex hull of its " + std::to_string(n) +
+                      " points is flat or degenerate (no volume)");
+  if (shrunk < margin * (1.0 - 1e-9))
+    throw ConfigError(where + ": object.collision_margin_m = " + fmt_double(margin) +
+                      "; violated constraint collision_margin_m < half the hull's inner radius");
+  std::vector<btVector3> vertices;
+  for (int i = 0; i < computer.vertices.size(); ++i) vertices.push_back(computer.vertices[i]);
+  if (vertices.size() > static_cast<size_t>(kMaxHullVertices)) {
+    btConvexHullShape full(&vertices[0][0], static_cast<int>(vertices.size()), sizeof(btVector3));
+    full.setMargin(0.0);
+    full.recalcLocalAabb();
+    btShapeHull reducer(&full);
+    if (!reducer.buildHull(0.0))
+      throw ConfigError(where + ": btShapeHull could not reduce the convex hull of " + std::to_string(n) + " points");
+    vertices.assign(reducer.getVertexPointer(), reducer.getVertexPointer() + reducer.numVertices());
+  }
+  auto hull = make_shape<btConvexHullShape>(child, &vertices[0][0], static_cast<int>(vertices.size()),
+                                            static_cast<int>(sizeof(btVector3)));
+  hull->setMargin(margin);  // before recalcLocalAabb, or the cached AABB keeps the 4 cm default
+  hull->recalcLocalAabb();
+  return hull;
+}
+
+}  // namespace
+
 void World::Impl::build_object() {
   const ObjectConfig& oc = scene.object;
   const double margin = oc.collision_margin_m;
@@ -503,6 +594,8 @@ void World::Impl::build_object() {
         b->setMargin(margin);  // inside: the outer size stays as given
         return own(std::move(b));
       }
+      case PrimitiveKind::convex_hull:
+        return own(make_hull_shape(p, margin, child, where));
     }
     throw ConfigError(where + ": unknown primitive kind");
   };

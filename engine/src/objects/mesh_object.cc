@@ -1,0 +1,133 @@
+// Objects with mesh geometry: convex collision parts, mass properties of the closed mesh and the
+// cross-section at z = 0 as the ground-truth contour.
+#include "objects/mesh_object.h"
+
+#include "core/errors.h"
+#include "geometry/mesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace haptex::objects_internal {
+
+namespace {
+
+std::string num(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
+PrimitiveConfig hull_part(const TriangleMesh& piece) {
+  PrimitiveConfig p;
+  p.kind = PrimitiveKind::convex_hull;
+  p.points_O = piece.vertices;
+  return p;
+}
+
+}  // namespace
+
+std::vector<std::string> validate_mesh(const ObjectConfig& o) {
+  std::vector<std::string> problems;
+  const MeshConfig& m = o.mesh;
+  if (m.file.empty()) problems.push_back("object.mesh.file: a mesh object needs a mesh file; allowed: a path");
+  if (!(m.scale > 0.0 && m.scale <= 1e3) || !std::isfinite(m.scale))
+    problems.push_back("object.mesh.scale: must be in (0, 1000] (got " + num(m.scale) + ")");
+  if (m.collision == MeshCollision::file && m.collision_file.empty())
+    problems.push_back("object.mesh.collision: file: needs a path, e.g. file:collision_vhacd.obj");
+  if (!(o.mass_kg > 0.0)) problems.push_back("object.mass_kg: must be > 0 (got " + num(o.mass_kg) + ")");
+  return problems;
+}
+
+ObjectGeometry build_mesh_geometry(const ObjectConfig& o) {
+  const MeshConfig& mc = o.mesh;
+  const double scale = mc.scale_to_m();
+  const LoadedMesh mesh = load_mesh(mc.file, scale);
+  MeshMassProperties mp;
+  try {
+    mp = mesh_mass_properties(mesh.mesh);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(mc.file + ": " + e.what() + "; allowed: a closed mesh that bounds a solid");
+  }
+  ObjectGeometry g;
+  g.mass_kg = o.mass_kg;
+  g.volume_m3 = mp.volume_m3;
+  g.com_O = {mp.com_m.x, mp.com_m.y};
+  g.inertia_zz_kg_m2 = o.mass_kg * mp.inertia_zz_per_kg_m2;
+  for (const Vec3& v : mesh.mesh.vertices)
+    g.bounding_radius_m = std::max(g.bounding_radius_m, std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z));
+  switch (mc.collision) {
+    case MeshCollision::hull:
+      g.parts.push_back(hull_part(mesh.mesh));
+      break;
+    case MeshCollision::decomposition:
+      for (const TriangleMesh& p : mesh.pieces) g.parts.push_back(hull_part(p));
+      break;
+    case MeshCollision::file: {
+      const LoadedMesh pieces = load_mesh(mc.collision_file, scale);
+      for (const TriangleMesh& p : pieces.pieces) g.parts.push_back(hull_part(p));
+      for (const PrimitiveConfig& p : g.parts)
+        for (const Vec3& v : p.points_O)
+          g.bounding_radius_m = std::max(g.bounding_radius_m, std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z));
+      break;
+    }
+  }
+  for (size_t i = 0; i < g.parts.size(); ++i) {
+    if (g.parts[i].points_O.size() < 4)
+      throw InputError((mc.collision == MeshCollision::file ? mc.collision_file : mc.file) + ": collision piece " +
+                       std::to_string(i) + " has " + std::to_string(g.parts[i].points_O.size()) +
+                       " points; allowed: at least 4 (a solid)");
+  }
+  if (g.parts.empty()) throw InputError(mc.file + ": no collision pieces");
+  return g;
+}
+
+TrueContour mesh_true_contour(const ObjectConfig& o, double spacing_m) {
+  const MeshConfig& mc = o.mesh;
+  const LoadedMesh mesh = load_mesh(mc.file, mc.scale_to_m());
+  const MeshSection section = slice_mesh(mesh.mesh, 0.0);
+  const std::vector<Vec2>* outer = nullptr;
+  double best = 0.0;
+  for (const std::vector<Vec2>& loop : section.loops) {
+    const double a = std::abs(polygon_area(loop));
+    if (a > best) {
+      best = a;
+      outer = &loop;
+    }
+  }
+  if (!outer)
+    throw InputError(mc.file + ": the mesh has no closed cross-section with the hand plane z = 0" +
+                     (section.open_chains ? " (" + std::to_string(section.open_chains) +
+                                                " open chains: the mesh is not closed there)"
+                                          : std::string()) +
+                     "; allowed: a closed mesh that crosses z = 0 of its own frame");
+  std::vector<Vec2> loop = *outer;
+  if (polygon_area(loop) < 0.0) std::reverse(loop.begin(), loop.end());  // inward-facing mesh
+  const SampledLoop s = resample_loop(loop, spacing_m);
+  TrueContour c;
+  c.points_O = s.points;
+  c.normals_O = s.normals;
+  c.arc_length_m = s.arc_length_m;
+  c.curvature_1_m = s.curvature_1_m;
+  c.perimeter_m = s.perimeter_m;
+  c.sample_spacing_m = s.spacing_m;
+  // the exact boundary: the section's straight segments, from sample 0
+  double at = 0.0;
+  for (size_t i = 0; i < s.polyline.size(); ++i) {
+    ContourPiece p;
+    p.kind = ContourPiece::Kind::segment;
+    p.start_O = s.polyline[i];
+    p.end_O = s.polyline[(i + 1) % s.polyline.size()];
+    p.length_m = std::hypot(p.end_O.x - p.start_O.x, p.end_O.y - p.start_O.y);
+    if (p.length_m <= 0.0) continue;
+    p.start_arc_length_m = at;
+    at += p.length_m;
+    c.pieces.push_back(p);
+  }
+  return c;
+}
+
+}  // namespace haptex::objects_internal

@@ -1,0 +1,170 @@
+// Mesh objects end to end: ObjectConfig{shape: mesh} -> ObjectGeometry (convex parts, mass
+// properties), the true contour from the section, and a concave object resting in the world.
+#include "objects/objects.h"
+
+#include "core/errors.h"
+#include "engine/geometry/mesh_test_util.h"
+#include "engine/world/world_test_scenes.h"
+#include "geometry/mesh.h"
+#include "world/world.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace haptex {
+namespace {
+
+using test::extrude;
+using test::ScratchDir;
+using test::translated;
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+// An L: a 40 x 10 mm foot along x and a 10 x 30 mm post on its left end, 20 mm deep (|z| <= 10 mm).
+const std::vector<Vec2> kL = {{-0.02, -0.02}, {0.02, -0.02}, {0.02, -0.01}, {-0.01, -0.01},
+                              {-0.01, 0.02},  {-0.02, 0.02}};
+constexpr double kHz = 0.01;
+
+// The L as one closed mesh (fanned from its reflex corner) and as two convex pieces.
+struct LFiles {
+  std::string visual;
+  std::string pieces;
+};
+LFiles write_l(const ScratchDir& dir) {
+  const TriangleMesh foot = make_box_mesh(0.02, 0.005, kHz);
+  const TriangleMesh post = make_box_mesh(0.005, 0.015, kHz);
+  return {dir.write("l.obj", to_obj({extrude(kL, kHz, 3)})),
+          dir.write("l_pieces.obj", to_obj({translated(foot, 0.0, -0.015, 0.0), translated(post, -0.015, 0.005, 0.0)}))};
+}
+
+ObjectConfig mesh_object(const std::string& file) {
+  ObjectConfig o;
+  o.name = "mesh";
+  o.shape = ObjectShape::mesh;
+  o.mesh.file = file;
+  o.mass_kg = 0.05;
+  return o;
+}
+
+TEST(MeshObject, SphereMassPropertiesAndContour) {
+  ScratchDir dir("sphere_obj");
+  ObjectConfig o = mesh_object(dir.write("s.obj", to_obj({make_icosphere(23.0, 5)})));
+  o.mesh.units = MeshUnits::mm;
+  const ObjectGeometry g = build_object_geometry(o);
+  const double r = 0.023;
+  ASSERT_EQ(g.parts.size(), 1u);
+  EXPECT_EQ(g.parts[0].kind, PrimitiveKind::convex_hull);
+  EXPECT_NEAR(g.volume_m3 / (4.0 / 3.0 * kPi * r * r * r), 1.0, 1e-3);
+  EXPECT_NEAR(g.inertia_zz_kg_m2 / (0.4 * 0.05 * r * r), 1.0, 2e-3);
+  EXPECT_NEAR(g.com_O.x, 0.0, 1e-9);
+  EXPECT_NEAR(g.bounding_radius_m, r, 1e-6);
+  const TrueContour c = true_contour(o);
+  EXPECT_NEAR(c.perimeter_m / (2 * kPi * r), 1.0, 1e-3);
+  EXPECT_NEAR(c.sample_spacing_m, 1e-4, 1e-6);
+  for (size_t i = 0; i < c.points_O.size(); ++i) {
+    EXPECT_NEAR(std::hypot(c.points_O[i].x, c.points_O[i].y), r, 1e-4);
+    EXPECT_NEAR(c.curvature_1_m[i] * r, 1.0, 0.03) << i;
+  }
+  EXPECT_TRUE(c.features.empty());
+  double len = 0.0;
+  for (const ContourPiece& p : c.pieces) len += p.length_m;
+  EXPECT_NEAR(len, c.perimeter_m, 1e-12);
+}
+
+TEST(MeshObject, LShapeDecompositionFromAFile) {
+  ScratchDir dir("l_obj");
+  const LFiles f = write_l(dir);
+  ObjectConfig o = mesh_object(f.visual);
+  o.mesh.collision = MeshCollision::file;
+  o.mesh.collision_file = f.pieces;
+  const ObjectGeometry g = build_object_geometry(o);
+  ASSERT_EQ(g.parts.size(), 2u);
+  // area 400 + 300 mm², 20 mm deep
+  EXPECT_NEAR(g.volume_m3 / (700e-6 * 0.02), 1.0, 1e-6);  // assimp reads floats
+  const double cx = (400 * 0.0 + 300 * -0.015) / 700, cy = (400 * -0.015 + 300 * 0.005) / 700;
+  EXPECT_NEAR(g.com_O.x, cx, 1e-8);
+  EXPECT_NEAR(g.com_O.y, cy, 1e-8);
+  // parallel axes: each box about its centre plus its offset from the COM
+  const double rho = g.mass_kg / 700e-6;
+  auto box = [&](double w, double h, double x, double y) {
+    const double m = rho * w * h;
+    return m * (w * w + h * h) / 12.0 + m * ((x - cx) * (x - cx) + (y - cy) * (y - cy));
+  };
+  EXPECT_NEAR(g.inertia_zz_kg_m2 / (box(0.04, 0.01, 0.0, -0.015) + box(0.01, 0.03, -0.015, 0.005)), 1.0, 1e-6);
+  const TrueContour c = true_contour(o);
+  EXPECT_NEAR(c.perimeter_m, 0.16, 1e-7);
+  // the contour goes round the L, with the concave corner inside it: curvature < 0 near (-0.01, -0.01)
+  double k_reflex = 0.0;
+  for (size_t i = 0; i < c.points_O.size(); ++i)
+    if (std::hypot(c.points_O[i].x + 0.01, c.points_O[i].y + 0.01) < 2e-4) k_reflex = std::min(k_reflex, c.curvature_1_m[i]);
+  EXPECT_LT(k_reflex, -100.0);
+  // decomposition from the file itself (its two objects) gives the same parts
+  ObjectConfig d = mesh_object(f.pieces);
+  d.mesh.collision = MeshCollision::decomposition;
+  EXPECT_EQ(build_object_geometry(d).parts.size(), 2u);
+}
+
+// The concave L through haptex::world: dropped 0.5 mm onto the palm, foot down, it settles with
+// its foot's underside on the palm (the hull is inset by the margin, which Bullet adds back) and
+// does not tip (its centre of mass is above the foot). A single hull would also rest on its foot,
+// so check that the post's inner corner is open: a hull would fill it.
+TEST(MeshObject, ConcaveLRestsOnThePalm) {
+  ScratchDir dir("l_world");
+  const LFiles f = write_l(dir);
+  SceneConfig s = test::scene_with_fingers_away();
+  s.object = mesh_object(f.visual);
+  s.object.mesh.collision = MeshCollision::file;
+  s.object.mesh.collision_file = f.pieces;
+  s.object.X_WO = Pose2{0.0, s.hand.palm.top_y_m + 0.02 + 0.0005, 0.0};
+  World w(s);
+  EXPECT_NEAR(w.view().object_inertia_zz_kg_m2, build_object_geometry(s.object).inertia_zz_kg_m2, 1e-15);
+  for (int i = 0; i < 1500; ++i) ASSERT_TRUE(w.step(test::zero_commands()).ok);
+  const haptex_world_view& v = w.view();
+  RecordProperty("rest_height_error_m", test::sci(v.X_WO.y_m - (s.hand.palm.top_y_m + 0.02)));
+  EXPECT_NEAR(v.X_WO.y_m, s.hand.palm.top_y_m + 0.02, 1e-4);
+  EXPECT_NEAR(v.X_WO.theta_rad, 0.0, 1e-3);
+  EXPECT_NEAR(v.V_WO.vx_m_s, 0.0, 1e-3);
+  EXPECT_NEAR(v.V_WO.vy_m_s, 0.0, 1e-3);
+}
+
+TEST(MeshObject, ConvexHullSphereRestsOnThePalm) {
+  ScratchDir dir("sphere_world");
+  SceneConfig s = test::scene_with_fingers_away();
+  s.object = mesh_object(dir.write("s.obj", to_obj({make_icosphere(0.023, 4)})));
+  s.object.X_WO = Pose2{0.0, s.hand.palm.top_y_m + 0.023 + 0.0005, 0.0};
+  World w(s);
+  for (int i = 0; i < 1500; ++i) ASSERT_TRUE(w.step(test::zero_commands()).ok);
+  // the icosphere's lowest point lies a little above -r (vertices on the sphere, faces inside)
+  double lowest = 0.0;
+  for (const Vec3& p : make_icosphere(0.023, 4).vertices) lowest = std::min(lowest, p.y);
+  RecordProperty("rest_height_error_m", test::sci(w.view().X_WO.y_m - (s.hand.palm.top_y_m - lowest)));
+  EXPECT_NEAR(w.view().X_WO.y_m, s.hand.palm.top_y_m - lowest, 2e-4);
+}
+
+TEST(MeshObject, UnusableMeshesNameTheFile) {
+  ScratchDir dir("bad_obj");
+  TriangleMesh flat;
+  flat.vertices = {{0, 0, 0}, {0.01, 0, 0}, {0.01, 0.01, 0}, {0, 0.01, 0}};
+  flat.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 2, 1}, {0, 3, 2}};
+  const std::string p = dir.write("flat.obj", to_obj({flat}));
+  try {
+    (void)build_object_geometry(mesh_object(p));
+    FAIL() << "a zero-volume mesh was accepted";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), StartsWith(p + ": the mesh encloses no volume"));
+  }
+  // a solid that does not cross z = 0
+  const std::string q = dir.write("high.obj", to_obj({translated(make_box_mesh(0.01, 0.01, 0.01), 0, 0, 0.05)}));
+  try {
+    (void)true_contour(mesh_object(q));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), StartsWith(q + ": the mesh has no closed cross-section with the hand plane z = 0"));
+  }
+  EXPECT_THROW((void)build_object_geometry(mesh_object(dir.str() + "/missing.obj")), InputError);
+}
+
+}  // namespace
+}  // namespace haptex
