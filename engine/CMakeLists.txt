@@ -27,7 +27,8 @@ target_compile_definitions(haptex_core PRIVATE
   HAPTEX_VERSION="${PROJECT_VERSION}"
   HAPTEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HAPTEX_BUILD_PLUGIN_DIR="${HAPTEX_PLUGIN_OUTPUT_DIR}")
-haptex_module(objects DEPS haptex::core)
+haptex_module(geometry DEPS haptex::core PRIVATE_DEPS assimp::assimp)
+haptex_module(objects DEPS haptex::core haptex::geometry)
 haptex_module(world DEPS haptex::core haptex::objects PRIVATE_DEPS Bullet::Bullet64)
 haptex_module(plugin_host DEPS haptex::core haptex::experiment PRIVATE_DEPS ${CMAKE_DL_LIBS})
 haptex_module(experiment DEPS haptex::core PRIVATE_DEPS ${HAPTEX_YAML_TARGET})
@@ -36,10 +37,11 @@ haptex_module(grasp DEPS haptex::core Eigen3::Eigen)
 haptex_module(phase DEPS haptex::core haptex::grasp)
 haptex_module(estimation DEPS haptex::core Eigen3::Eigen PRIVATE_DEPS Ceres::ceres)
 haptex_module(runner DEPS haptex::core haptex::objects haptex::world haptex::plugin_host
-              haptex::experiment haptex::kinematics PRIVATE_DEPS nlohmann_json::nlohmann_json)
+              haptex::experiment haptex::kinematics haptex::phase haptex::grasp PRIVATE_DEPS nlohmann_json::nlohmann_json)
+haptex_module(sweep DEPS haptex::core haptex::experiment haptex::plugin_host PRIVATE_DEPS nlohmann_json::nlohmann_json ${HAPTEX_YAML_TARGET})
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps/haptex_main.cc)
-  add_executable(haptex apps/haptex_main.cc)
-  target_link_libraries(haptex PRIVATE haptex::runner CLI11::CLI11 nlohmann_json::nlohmann_json)
+  add_executable(haptex apps/haptex_main.cc apps/sweep_commands.cc)
+  target_link_libraries(haptex PRIVATE haptex::runner haptex::sweep CLI11::CLI11 nlohmann_json::nlohmann_json)
   haptex_target_defaults(haptex)
 endif()

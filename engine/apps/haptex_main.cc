@@ -2,13 +2,18 @@
 //   haptex run EXP.yaml [--out DIR] [--seed N] [--set key.path=value]...
 //   haptex validate EXP.yaml [--set key.path=value]...
 //   haptex plugins
+//   haptex import-mesh FILE [--scale S] [--units m|cm|mm] [--name N] [--out objects/N.yaml]
+//                      [--collision hull|decomposition|file:PATH] [--mass KG]
+//   haptex sweep plan|run|merge|submit ...   (apps/sweep_commands.h)
 // Exit codes: 0 ok; 1 the run failed; 2 usage error; 3 invalid experiment or config;
 // 4 missing or unloadable input (file, mesh, plugin); 130 interrupted.
 #include "core/build_info.h"
 #include "core/errors.h"
 #include "experiment/experiment.h"
+#include "geometry/mesh.h"
 #include "plugin_host/plugin_host.h"
 #include "runner/trial.h"
+#include "sweep_commands.h"
 
 #include <CLI/CLI.hpp>
 #include <unistd.h>
@@ -19,6 +24,9 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <cctype>
+#include <sstream>
+#include <fstream>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -108,6 +116,125 @@ int cmd_plugins() {
   return kExitOk;
 }
 
+// ---- import-mesh ----------------------------------------------------------------------------------
+
+struct ImportMeshOptions {
+  std::string file;
+  double scale = 1.0;
+  std::string units = "m";
+  std::string name;
+  std::string out;
+  std::string collision = "hull";
+  std::optional<double> mass_kg;
+  double friction = 1.0;
+};
+
+std::string yaml_quote(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+// Checks a mesh, prints what it found and writes an object file for it. Exit 4 for unusable input.
+int cmd_import_mesh(ImportMeshOptions o) {
+  namespace fs = std::filesystem;
+  const double unit = o.units == "mm" ? 1e-3 : o.units == "cm" ? 1e-2 : 1.0;
+  if (o.units != "m" && o.units != "mm" && o.units != "cm")
+    throw UsageError("--units " + o.units + ": allowed m, cm, mm");
+  if (!(o.scale > 0.0)) throw UsageError("--scale must be > 0");
+  const double scale = o.scale * unit;
+  const LoadedMesh mesh = load_mesh(o.file, scale);
+  for (const std::string& w : mesh.warnings) std::fprintf(stderr, "haptex import-mesh: warning: %s\n", w.c_str());
+  const MeshReport r = inspect_mesh(mesh.mesh);
+  std::printf("mesh: %s (scale %g)\n", o.file.c_str(), scale);
+  std::printf("  vertices %zu (welded), triangles %zu, pieces %zu\n", r.vertices, r.triangles, mesh.pieces.size());
+  std::printf("  closed: %s (%zu boundary, %zu non-manifold edges)\n", r.closed ? "yes" : "no", r.boundary_edges,
+              r.non_manifold_edges);
+  std::printf("  orientation: %s (%zu edges used twice the same way)%s\n",
+              r.consistent_orientation ? "consistent" : "INCONSISTENT", r.inconsistent_edges,
+              r.signed_volume_m3 < 0.0 ? ", faces point inward" : "");
+  std::printf("  degenerate triangles: %zu\n", r.degenerate_triangles);
+  std::printf("  bounding box [mm]: x %.2f..%.2f  y %.2f..%.2f  z %.2f..%.2f (largest size %.1f mm)\n",
+              1e3 * r.min_m.x, 1e3 * r.max_m.x, 1e3 * r.min_m.y, 1e3 * r.max_m.y, 1e3 * r.min_m.z,
+              1e3 * r.max_m.z, 1e3 * r.max_size_m());
+  std::vector<std::string> unusable;
+  const double size = r.max_size_m();
+  if (size < 0.005 || size > 0.2)
+    unusable.push_back("largest size " + std::to_string(1e3 * size) +
+                       " mm is implausible for the hand; allowed 5-200 mm (wrong units? --units mm or --scale)");
+  MeshMassProperties mp;
+  try {
+    mp = mesh_mass_properties(mesh.mesh);
+  } catch (const std::invalid_argument& e) {
+    unusable.push_back(e.what());
+  }
+  const MeshSection section = slice_mesh(mesh.mesh, 0.0);
+  double area = 0.0, perimeter = 0.0;
+  for (const auto& loop : section.loops) {
+    if (std::abs(polygon_area(loop)) <= std::abs(area)) continue;
+    area = polygon_area(loop);
+    perimeter = 0.0;
+    for (size_t i = 0; i < loop.size(); ++i)
+      perimeter += std::hypot(loop[(i + 1) % loop.size()].x - loop[i].x, loop[(i + 1) % loop.size()].y - loop[i].y);
+  }
+  if (section.loops.empty())
+    unusable.push_back("no closed cross-section with the hand plane z = 0 (the mesh frame's z = 0)");
+  if (!r.closed) std::fprintf(stderr, "haptex import-mesh: warning: %s: the mesh is open; volume and inertia are approximate\n", o.file.c_str());
+  if (!r.consistent_orientation)
+    std::fprintf(stderr, "haptex import-mesh: warning: %s: inconsistent triangle orientation\n", o.file.c_str());
+  if (!unusable.empty()) {
+    std::string msg = o.file + ": unusable mesh:";
+    for (const std::string& u : unusable) msg += "\n  " + u;
+    throw InputError(msg);
+  }
+  const double mass = o.mass_kg ? *o.mass_kg : 1000.0 * mp.volume_m3;
+  std::printf("  volume %.3f cm^3, centre of mass [mm] (%.2f, %.2f, %.2f)\n", 1e6 * mp.volume_m3,
+              1e3 * mp.com_m.x, 1e3 * mp.com_m.y, 1e3 * mp.com_m.z);
+  std::printf("  mass %.4g kg%s, I_zz about the centre of mass %.4g kg m^2\n", mass,
+              o.mass_kg ? "" : " (from 1000 kg/m^3; give --mass)", mass * mp.inertia_zz_per_kg_m2);
+  std::printf("  section at z = 0: %zu loop(s), outer area %.1f mm^2, perimeter %.1f mm%s\n", section.loops.size(),
+              1e6 * std::abs(area), 1e3 * perimeter,
+              section.open_chains ? (" (" + std::to_string(section.open_chains) + " open chains)").c_str() : "");
+
+  std::string collision_file;
+  if (o.collision.rfind("file:", 0) == 0) {
+    collision_file = o.collision.substr(5);
+    const LoadedMesh pieces = load_mesh(collision_file, scale);
+    std::printf("  collision: %zu convex pieces from %s\n", pieces.pieces.size(), collision_file.c_str());
+  } else if (o.collision == "decomposition") {
+    std::printf("  collision: %zu convex pieces (the file's own objects)\n", mesh.pieces.size());
+  } else if (o.collision == "hull") {
+    std::printf("  collision: one convex hull%s\n", section.loops.size() == 1 ? "" : " (the section has several loops: consider a decomposition)");
+  } else {
+    throw UsageError("--collision " + o.collision + ": allowed hull, decomposition, file:<path>");
+  }
+
+  if (o.name.empty()) o.name = fs::path(o.file).stem().string();
+  for (char& c : o.name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.') c = '_';
+  if (o.out.empty()) o.out = "objects/" + o.name + ".yaml";
+  const fs::path out_dir = fs::absolute(fs::path(o.out)).parent_path();
+  auto rel = [&](const std::string& p) { return fs::absolute(p).lexically_normal().lexically_relative(out_dir).string(); };
+  std::ostringstream y;
+  y << "# Imported by haptex import-mesh from " << o.file << "\n";
+  y << "name: " << o.name << "\nshape: mesh\nmesh:\n  file: " << yaml_quote(rel(o.file)) << "\n";
+  y << "  scale: " << o.scale << "\n  units: " << o.units << "\n";
+  y << "  collision: " << yaml_quote(collision_file.empty() ? o.collision : "file:" + rel(collision_file)) << "\n";
+  y.precision(6);
+  y << "mass_kg: " << mass << "\nfriction_static: " << o.friction << "\nfriction_kinetic: " << o.friction << "\n";
+  y << "X_WO: {x_m: 0.0, y_m: 0.06, theta_deg: 0.0}\n";
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  std::ofstream file(o.out);
+  file << y.str();
+  if (!file) throw InputError("cannot write " + o.out);
+  std::printf("wrote %s\n", o.out.c_str());
+  return kExitOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -130,6 +257,17 @@ int main(int argc, char** argv) {
   validate->add_option("--set", sets, "override a key: --set key.path=value (repeatable)");
 
   app.add_subcommand("plugins", "list discovered plugins with their parameters");
+  ImportMeshOptions mesh_options;
+  CLI::App* import_mesh = app.add_subcommand("import-mesh", "check a mesh and write an object file for it");
+  import_mesh->add_option("file", mesh_options.file, "mesh file (stl, obj, ply, off, gltf, glb)")->required();
+  import_mesh->add_option("--scale", mesh_options.scale, "multiply the coordinates (after --units)");
+  import_mesh->add_option("--units", mesh_options.units, "unit of the file: m, cm or mm (default m)");
+  import_mesh->add_option("--name", mesh_options.name, "object name (default the file's stem)");
+  import_mesh->add_option("--out", mesh_options.out, "object file to write (default objects/<name>.yaml)");
+  import_mesh->add_option("--collision", mesh_options.collision, "hull, decomposition or file:<convex pieces OBJ>");
+  import_mesh->add_option("--mass", mesh_options.mass_kg, "mass in kg (default volume x 1000 kg/m^3)");
+  import_mesh->add_option("--friction", mesh_options.friction, "friction_static and friction_kinetic (default 1)");
+  const haptex::SweepCommands sweep(app);
 
   try {
     app.parse(argc, argv);
@@ -141,6 +279,8 @@ int main(int argc, char** argv) {
   try {
     if (run->parsed()) return cmd_run(experiment_path, sets, seed, out_dir);
     if (validate->parsed()) return cmd_validate(experiment_path, sets);
+    if (sweep.parsed()) return sweep.run();
+    if (import_mesh->parsed()) return cmd_import_mesh(mesh_options);
     return cmd_plugins();
   } catch (const haptex::HaptexError& e) {
     std::fprintf(stderr, "haptex: error:\n%s\n", e.what());

@@ -96,6 +96,8 @@ class PluginBase {
 using Controller = PluginBase<HAPTEX_KIND_CONTROLLER, haptex_controller_input, haptex_commands>;
 // Sensor: world view and shape query in, tactile frames and channels out.
 using Sensor = PluginBase<HAPTEX_KIND_SENSOR, haptex_sensor_input, haptex_sensor_output>;
+// Planner: object model and measured contacts in, the phase's plan out (once per phase).
+using Planner = PluginBase<HAPTEX_KIND_PLANNER, haptex_planner_input, haptex_planner_output>;
 
 namespace detail {
 

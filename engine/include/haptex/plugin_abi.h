@@ -26,7 +26,7 @@
 extern "C" {
 #endif
 
-#define HAPTEX_PLUGIN_ABI_VERSION 1u
+#define HAPTEX_PLUGIN_ABI_VERSION 2u
 #define HAPTEX_PLUGIN_ENTRY_SYMBOL "haptex_plugin_entry"
 
 #define HAPTEX_NUM_FINGERS 2
@@ -167,11 +167,105 @@ typedef struct haptex_rng {
 
 /* ---------------------------------------------------------------- per-kind step I/O */
 
-/* Controller: world view in, joint torques out. */
+/* ---------------------------------------------------------------- exploration task */
+
+/* The planner's model of the object (for the paper: a sphere of about the right diameter, no
+ * features), placed where the hand's own sensing puts it: the centre from the measured contacts
+ * and the model radius, the orientation integrated from the contact motion (pure rolling). It is
+ * NOT the ground truth of the world view. */
+typedef struct haptex_object_estimate {
+  haptex_pose2 X_WO;     /* estimated centre and orientation */
+  haptex_twist2 V_WO;    /* estimated twist (from the holding fingers' contact velocities) */
+  double radius_m;       /* the model's radius */
+  double mass_kg;        /* the model's mass (for gravity compensation); 0 if unknown */
+  int32_t valid;         /* 1 when at least one contact placed the centre this tick */
+  int32_t reserved;
+} haptex_object_estimate;
+
+typedef enum haptex_task_phase {
+  HAPTEX_TASK_NONE = 0,   /* terminated: hold still */
+  HAPTEX_TASK_PHASE1 = 1, /* both fingers rotate the object (object impedance) */
+  HAPTEX_TASK_PHASE2 = 2, /* left finger + palm hold; the right finger rolls/slides */
+  HAPTEX_TASK_PHASE3 = 3  /* right finger + palm hold; the left finger rolls/slides */
+} haptex_task_phase;
+
+/* What the phase machine and planner ask of the controller this tick (exploration trials only).
+ * Targets are in W unless the name says otherwise. */
+typedef struct haptex_task {
+  uint32_t struct_size; /* sizeof(haptex_task) as the host compiled it */
+  int32_t phase;        /* haptex_task_phase */
+  uint64_t phase_index; /* increments at every phase start (a new phase, even of the same id) */
+  int32_t finger_holds[HAPTEX_NUM_FINGERS]; /* 1: this finger is part of the holding grasp */
+  int32_t moving_finger;                    /* finger that rolls/slides; -1 in phase 1 */
+  int32_t palm_holds;                       /* the palm is part of the holding grasp */
+  int32_t palm_contact;                     /* keep the object on the palm (phase 1 option) */
+  int32_t reserved;
+  /* Start-up ramp, 0 -> 1 over the start-up segment: command = (1 - w) * (the previous phase's end
+   * values) + w * (this phase's values). The controller latches its end values itself. */
+  double ramp_weight;
+  double time_in_phase_s;
+  /* Phase 1: the object's target pose (model frame) and twist, and the internal grasp force
+   * (squeeze along the line between the two fingertip contacts). */
+  haptex_pose2 X_WO_target;
+  haptex_twist2 V_WO_target;
+  double internal_force_N;
+  /* Phases 2 and 3: the moving finger's target contact point on the model surface, the
+   * outward surface normal there, its target tip orientation (angle of the tip frame's x axis in
+   * W), and the normal force it presses with. */
+  haptex_vec2 p_WC_target;
+  haptex_vec2 n_C_W_target; /* outward unit normal of the model surface at p_WC_target */
+  double contact_angle_O_rad; /* the same target as an angle on the model, in the object frame */
+  double tip_theta_W_target_rad;
+  double normal_force_N;
+  /* Phases 2 and 3: how hard the holding finger presses the object (toward the model centre). */
+  double hold_force_N;
+  haptex_object_estimate object;
+} haptex_task;
+
+/* Controller: world view in, joint torques out. `task` is NULL in plain trials (holding), and
+ * points to the current exploration task in exploration trials. */
 typedef struct haptex_controller_input {
   const haptex_world_view* view;
   haptex_rng rng;
+  const haptex_task* task;
 } haptex_controller_input;
+
+/* Planner: called once at the start of every exploration phase, from the object model. */
+#define HAPTEX_PLANNER_NO_REGION (-1)
+typedef struct haptex_planner_input {
+  const haptex_world_view* view; /* for the fingers' kinematics; planners must not read X_WO */
+  haptex_rng rng;
+  int32_t phase;          /* haptex_task_phase being planned */
+  int32_t moving_finger;  /* -1 in phase 1 */
+  int32_t direction;      /* 0 clockwise, 1 counter-clockwise */
+  int32_t reserved;
+  haptex_object_estimate object; /* the model, placed by the measurements */
+  double mu;              /* friction coefficient the planner assumes */
+  /* Measured fingertip contacts (from the contact sensing): point and outward object normal. */
+  int32_t tip_in_contact[HAPTEX_NUM_FINGERS];
+  haptex_vec2 p_WC_tip[HAPTEX_NUM_FINGERS];
+  haptex_vec2 n_C_W_tip[HAPTEX_NUM_FINGERS];
+  /* Phases 2 and 3: the contact angle (object frame, rad, CCW) the moving finger starts from and
+   * the one the exploration wants it to reach (the rule of the cycle, from the model). */
+  double start_contact_angle_O_rad;
+  double goal_contact_angle_O_rad;
+  double max_object_rotation_rad; /* phase 1: at most this much rotation (magnitude) */
+} haptex_planner_input;
+
+typedef struct haptex_planner_output {
+  /* Phase 1: planned object rotation (signed, rad; negative = clockwise) and its rate. */
+  double object_rotation_rad;
+  double object_rotation_rate_rad_s;
+  /* Phases 2 and 3: the moving finger's final contact angle on the model (object frame) and its
+   * tip orientation at the start and at the end (the host interpolates between them along the
+   * contact path), and the contact's speed over the surface. */
+  double final_contact_angle_O_rad;
+  double tip_theta_start_W_rad;
+  double tip_theta_final_W_rad;
+  double contact_speed_m_s;
+  int32_t region; /* heuristic workspace region chosen (0..3), HAPTEX_PLANNER_NO_REGION if none */
+  int32_t reserved;
+} haptex_planner_output;
 
 /* Exact shape query on the object's true geometry, provided by the host to sensors (the tactile
  * model computes its image from geometry, not from Bullet's few contact points). */
@@ -293,7 +387,8 @@ typedef struct haptex_plugin_descriptor {
   int32_t (*reset)(void* instance, const haptex_world_view* initial_view, haptex_error* error);
   /* One tick. `input` and `output` depend on the kind: a controller gets
    * (const haptex_controller_input*, haptex_commands*); a sensor gets
-   * (const haptex_sensor_input*, haptex_sensor_output*). Returns HAPTEX_OK or HAPTEX_ERROR. */
+   * (const haptex_sensor_input*, haptex_sensor_output*); a planner gets
+   * (const haptex_planner_input*, haptex_planner_output*). Returns HAPTEX_OK or HAPTEX_ERROR. */
   int32_t (*step)(void* instance, const void* input, void* output, haptex_error* error);
   /* Optional (may be NULL): the named scalar channels the instance publishes. */
   const haptex_channels* (*channels)(void* instance);

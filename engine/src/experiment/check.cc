@@ -128,6 +128,7 @@ class Checker {
   void tip(const std::string& path, const TipConfig& tip);
   void finger(const std::string& path, const FingerConfig& finger);
   void object(const std::string& path, const ObjectConfig& object);
+  void exploration(const std::string& path, const ExplorationConfig& e);
 
  private:
   LoadState& state_;
@@ -222,7 +223,8 @@ void Checker::object(const std::string& path, const ObjectConfig& o) {
     range(path + ".size_m[0]", o.size_m.x, kPositive, "m");
     range(path + ".size_m[1]", o.size_m.y, kPositive, "m");
   }
-  if (shape_ok && o.shape != ObjectShape::sphere && o.shape != ObjectShape::compound)
+  if (shape_ok && o.shape != ObjectShape::sphere && o.shape != ObjectShape::compound &&
+      o.shape != ObjectShape::mesh)
     range(path + ".depth_m", o.depth_m, kPositive, "m");
 
   // features: sphere or disc only, each smaller than the radius
@@ -272,6 +274,23 @@ void Checker::object(const std::string& path, const ObjectConfig& o) {
     }
   }
 
+  // mesh: a file, a scale or a unit (not both)
+  const std::string mesh = path + ".mesh";
+  if (shape_ok && o.shape == ObjectShape::mesh && !skip(mesh)) {
+    if (o.mesh.file.empty())
+      report(pick(mesh + ".file", shape_path), "a mesh object names no mesh file; allowed: mesh: {file: "
+                                               "<path relative to the object file>, ...}");
+    range(mesh + ".scale", o.mesh.scale, open_closed(0.0, 1000.0), "");
+    if (state_.given(mesh + ".scale") && state_.given(mesh + ".units") && o.mesh.scale != 1.0 &&
+        o.mesh.units != MeshUnits::m)
+      report(mesh + ".scale", "both scale (" + format_double(o.mesh.scale) + ") and units (" +
+                                  std::string(enum_name(o.mesh.units)) +
+                                  ") are given; allowed: one of them (scale: 0.001 or units: mm)");
+  }
+  if (shape_ok && o.shape != ObjectShape::mesh && !skip(mesh) && state_.given(mesh + ".file"))
+    report(mesh + ".file", "a mesh file is only used by a mesh object, not by a " + shape_name +
+                               "; allowed: shape mesh, or no mesh");
+
   range(path + ".mass_kg", o.mass_kg, open_closed(0.0, 10.0), "kg");
   range(path + ".friction_static", o.friction_static, closed(0.0, 10.0), "");
   range(path + ".friction_kinetic", o.friction_kinetic, closed(0.0, 10.0), "");
@@ -288,6 +307,35 @@ void Checker::object(const std::string& path, const ObjectConfig& o) {
                               "; allowed friction_static >= friction_kinetic");
   }
   range(path + ".collision_margin_m", o.collision_margin_m, closed(0.0, 0.005), "m");
+}
+
+void Checker::exploration(const std::string& path, const ExplorationConfig& e) {
+  const std::string shape = path + ".object_model.shape";
+  if (!skip(shape) && e.object_model.shape != ObjectShape::sphere &&
+      e.object_model.shape != ObjectShape::disc)
+    report(shape, "'" + shown(shape, std::string(enum_name(e.object_model.shape))) +
+                      "' is not a planner model; allowed: sphere, disc");
+  range(path + ".object_model.radius_m", e.object_model.radius_m, open_closed(0.0, 0.2), "m");
+  range(path + ".object_model.mass_kg", e.object_model.mass_kg, closed(0.0, 10.0), "kg");
+  range(path + ".phase_time_limit_s", e.phase_time_limit_s, open_closed(0.0, 3600.0), "s");
+  const std::string startup = path + ".startup_duration_s";
+  if (!skip(path + ".phase_time_limit_s"))
+    range(startup, e.startup_duration_s, Interval{0.0, e.phase_time_limit_s, false, true}, "s");
+  range(path + ".stop_margin_deg", e.stop_margin_deg, Interval{-90.0, 90.0, false, true}, "deg");
+  const std::string start = path + ".start_margin_deg";
+  if (!skip(path + ".stop_margin_deg"))
+    range(start, e.start_margin_deg, Interval{e.stop_margin_deg, 90.0, true, false}, "deg");
+  range(path + ".workspace_limit_margin_deg", e.workspace_limit_margin_deg,
+        Interval{0.0, 90.0, false, true}, "deg");
+  range(path + ".max_consecutive_bypasses", e.max_consecutive_bypasses, 0, 100);
+  range(path + ".stop_after_rotation_deg", e.stop_after_rotation_deg, open_closed(0.0, 36000.0), "deg");
+  range(path + ".max_phase1_rotation_deg", e.max_phase1_rotation_deg, open_closed(0.0, 180.0), "deg");
+  range(path + ".contact_travel_deg", e.contact_travel_deg, open_closed(0.0, 180.0), "deg");
+  range(path + ".normal_force_N", e.normal_force_N, open_closed(0.0, 5.0), "N");
+  range(path + ".hold_force_N", e.hold_force_N, open_closed(0.0, 5.0), "N");
+  range(path + ".internal_force_N", e.internal_force_N, open_closed(0.0, 5.0), "N");
+  range(path + ".planner_mu", e.planner_mu, closed(0.0, 10.0), "");
+  range(path + ".grasp_max_force_N", e.grasp_max_force_N, open_closed(0.0, 100.0), "N");
 }
 
 }  // namespace
@@ -312,6 +360,7 @@ void check_experiment(const ExperimentConfig& c, LoadState& state) {
   check.object("object", c.scene.object);
 
   check.range("output.timeseries_every_ticks", c.output.timeseries_every_ticks, 1, 100000);
+  check.exploration("exploration", c.exploration);
 }
 
 }  // namespace haptex::experiment_detail

@@ -45,6 +45,41 @@ struct OutputConfig {
   int timeseries_every_ticks = 1;  // write one timeseries row every N ticks; [1, 100000]
 };
 
+enum class ExplorationDirection { clockwise, counter_clockwise };
+
+// The object model the planner plans with (the paper's: a sphere of about the ball's diameter and
+// no features). Separate from `object:`, which is what the physics simulates.
+struct PlannerObjectModel {
+  ObjectShape shape = ObjectShape::sphere;  // sphere or disc (a circle in the hand plane)
+  double radius_m = 0.023;                  // (0, 0.2]
+  double mass_kg = 0.0;                     // for gravity compensation; 0: unknown; [0, 10]
+};
+
+// The optional `exploration:` section: run the paper's three-phase cycle (phase machine +
+// planner plugin + the `controller:` plugin, which gets the task every tick).
+struct ExplorationConfig {
+  bool enabled = false;
+  ExplorationDirection direction = ExplorationDirection::clockwise;
+  PluginChoice planner{"haptex.planner.heuristic", {}, {}, "exploration.planner"};
+  PlannerObjectModel object_model;
+  double startup_duration_s = 0.25;       // start-up (ramp) segment of every phase; [0, limit)
+  double phase_time_limit_s = 10.0;       // (0, 3600]
+  double start_margin_deg = 10.0;         // accept a grasp at margin >= this; (stop, 90]
+  double stop_margin_deg = 5.0;           // a phase ends for instability below this; [-90, 90)
+  double workspace_limit_margin_deg = 1.0;  // a joint this close to a limit is "at the limit"; [0, 90)
+  int max_consecutive_bypasses = 2;       // [0, 100]
+  bool phase1_palm_contact = true;        // phase 1 keeps the object on the palm
+  double stop_after_rotation_deg = 360.0; // end the trial once the object turned this far; (0, 36000]
+  double max_phase1_rotation_deg = 60.0;  // phase 1 plans at most this much rotation; (0, 180]
+  double contact_travel_deg = 40.0;       // phases 2/3: how far the moving contact goes around
+                                          // the model; (0, 180]
+  double normal_force_N = 0.3;            // moving finger's normal force; (0, 5]
+  double hold_force_N = 0.3;              // holding finger's force (phases 2/3); (0, 5]
+  double internal_force_N = 0.6;          // phase-1 internal grasp force; (0, 5]
+  double planner_mu = 1.0;                // friction the planner and the margins assume; [0, 10]
+  double grasp_max_force_N = 3.0;         // normal-force bound in the margin LP; (0, 100]
+};
+
 struct ExperimentConfig {
   std::string name = "experiment";  // short identifier used in run-directory names
   std::string description;
@@ -53,6 +88,7 @@ struct ExperimentConfig {
   SceneConfig scene;
   PluginChoice controller{"haptex.controller.hold_impedance", {}, {}, "controller"};
   OutputConfig output;
+  ExplorationConfig exploration;  // optional; disabled by default
 
   std::string source_path;      // the experiment file as given
   std::string object_file;      // resolved object file, if the object came from one

@@ -328,6 +328,29 @@ class Reader {
 
   void read(const YAML::Node&, const Site&, Ignored) {}
 
+  // A mesh file, relative to the folder of the YAML file that names it; stored absolute.
+  void read(const YAML::Node& n, const Site& s, MeshPath out) {
+    if (!n.IsScalar() || n.Scalar().empty()) return fail(s, "expected a mesh file name, got " + describe(n));
+    set(s, out.path, resolve_mesh_file(n.Scalar(), s));
+  }
+
+  void read(const YAML::Node& n, const Site& s, MeshCollisionField out) {
+    const std::string allowed = "; allowed: hull, decomposition, file:<path of a convex decomposition>";
+    if (!n.IsScalar()) return fail(s, "expected a mesh collision, got " + describe(n) + allowed);
+    const std::string v = n.Scalar();
+    if (v.rfind("file:", 0) == 0) {
+      const std::string name = v.substr(5);
+      if (name.empty()) return fail(s, "'file:' names no file" + allowed);
+      out.file = resolve_mesh_file(name, s);
+      return set(s, out.mode, MeshCollision::file);
+    }
+    if (v == "hull" || v == "decomposition") {
+      out.file.clear();
+      return set(s, out.mode, v == "hull" ? MeshCollision::hull : MeshCollision::decomposition);
+    }
+    fail(s, "'" + v + "' is not a mesh collision" + allowed);
+  }
+
   // ---- structs and lists ----------------------------------------------------------------------
 
   template <class T>
@@ -357,6 +380,18 @@ class Reader {
   void read(const YAML::Node& n, const Site& s, PluginChoice& out);
 
  private:
+  std::string resolve_mesh_file(const std::string& name, const Site& s) {
+    fs::path p = name;
+    if (p.is_relative()) p = base_dir_ / p;
+    std::error_code ec;
+    p = fs::absolute(p, ec).lexically_normal();
+    if (!fs::exists(p, ec))
+      throw InputError("mesh file not found: " + p.string() + " (" + s.path + " at " + s.at.str() + ")");
+    if (!fs::is_regular_file(p, ec))
+      throw InputError("mesh file is not a regular file: " + p.string() + " (" + s.path + " at " + s.at.str() + ")");
+    return p.string();
+  }
+
   void fail(const Site& s, const std::string& what) {
     state_.problem(s.at, s.path, what);
     state_.unreadable.insert(s.path);
@@ -573,6 +608,7 @@ ExperimentConfig load(const std::string& text, const std::string& source,
   ExperimentConfig config;
   config.source_path = source;
   config.controller.location = SourceLocation{source, 0, 0};
+  config.exploration.planner.location = SourceLocation{source, 0, 0};
   fs::path base_dir = fs::path(source).parent_path();
   if (base_dir.empty()) base_dir = ".";
 

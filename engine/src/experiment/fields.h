@@ -46,7 +46,37 @@ struct EnumNames<ObjectShape> {
       {"disc", ObjectShape::disc},
       {"box", ObjectShape::box},
       {"bar", ObjectShape::bar},
-      {"compound", ObjectShape::compound}};
+      {"compound", ObjectShape::compound},
+      {"mesh", ObjectShape::mesh}};
+};
+
+template <>
+struct EnumNames<MeshUnits> {
+  static constexpr std::string_view noun = "mesh unit";
+  static constexpr std::pair<std::string_view, MeshUnits> values[] = {
+      {"m", MeshUnits::m}, {"cm", MeshUnits::cm}, {"mm", MeshUnits::mm}};
+};
+
+// `collision:` of a mesh is hull | decomposition | file:<path>; the names without the path.
+template <>
+struct EnumNames<MeshCollision> {
+  static constexpr std::string_view noun = "mesh collision";
+  static constexpr std::pair<std::string_view, MeshCollision> values[] = {
+      {"hull", MeshCollision::hull},
+      {"decomposition", MeshCollision::decomposition},
+      {"file", MeshCollision::file}};
+};
+
+// A file named by a mesh key: the reader resolves it against the folder of the YAML file that
+// gives it (the object file, or the experiment) and stores it absolute; missing is an InputError.
+struct MeshPath {
+  std::string& path;
+};
+
+// `collision: hull | decomposition | file:<path>` (the path resolved like MeshPath).
+struct MeshCollisionField {
+  MeshCollision& mode;
+  std::string& file;
 };
 
 template <>
@@ -63,6 +93,14 @@ struct EnumNames<PrimitiveKind> {
       {"sphere", PrimitiveKind::sphere},
       {"cylinder", PrimitiveKind::cylinder},
       {"box", PrimitiveKind::box}};
+};
+
+template <>
+struct EnumNames<ExplorationDirection> {
+  static constexpr std::string_view noun = "direction";
+  static constexpr std::pair<std::string_view, ExplorationDirection> values[] = {
+      {"clockwise", ExplorationDirection::clockwise},
+      {"counter_clockwise", ExplorationDirection::counter_clockwise}};
 };
 
 template <class E>
@@ -156,7 +194,16 @@ void visit_fields(V& v, SurfaceFeatureConfig& s) {
   v("width_m", s.width_m);
 }
 
+template <class V>
+void visit_fields(V& v, MeshConfig& s) {
+  v("file", MeshPath{s.file});
+  v("scale", s.scale);
+  v("units", s.units);
+  v("collision", MeshCollisionField{s.collision, s.collision_file});
+}
+
 // The object mapping; the reader also accepts `file:` beside these keys (experiment file only).
+// `mesh` is written only for shape: mesh.
 template <class V>
 void visit_fields(V& v, ObjectConfig& s) {
   v("name", s.name);
@@ -171,11 +218,42 @@ void visit_fields(V& v, ObjectConfig& s) {
   v("friction_kinetic", s.friction_kinetic);
   v("collision_margin_m", s.collision_margin_m);
   v("X_WO", s.X_WO);
+  v("mesh", s.mesh);
 }
 
 template <class V>
 void visit_fields(V& v, OutputConfig& s) {
   v("timeseries_every_ticks", s.timeseries_every_ticks);
+}
+
+template <class V>
+void visit_fields(V& v, PlannerObjectModel& s) {
+  v("shape", s.shape);
+  v("radius_m", s.radius_m);
+  v("mass_kg", s.mass_kg);
+}
+
+template <class V>
+void visit_fields(V& v, ExplorationConfig& s) {
+  v("enabled", s.enabled);
+  v("direction", s.direction);
+  v("planner", s.planner);
+  v("object_model", s.object_model);
+  v("startup_duration_s", s.startup_duration_s);
+  v("phase_time_limit_s", s.phase_time_limit_s);
+  v("start_margin_deg", s.start_margin_deg);
+  v("stop_margin_deg", s.stop_margin_deg);
+  v("workspace_limit_margin_deg", s.workspace_limit_margin_deg);
+  v("max_consecutive_bypasses", s.max_consecutive_bypasses);
+  v("phase1_palm_contact", s.phase1_palm_contact);
+  v("stop_after_rotation_deg", s.stop_after_rotation_deg);
+  v("max_phase1_rotation_deg", s.max_phase1_rotation_deg);
+  v("contact_travel_deg", s.contact_travel_deg);
+  v("normal_force_N", s.normal_force_N);
+  v("hold_force_N", s.hold_force_N);
+  v("internal_force_N", s.internal_force_N);
+  v("planner_mu", s.planner_mu);
+  v("grasp_max_force_N", s.grasp_max_force_N);
 }
 
 // PluginChoice is read and written by hand (plugin name with its location, raw params); its keys
@@ -193,6 +271,7 @@ void visit_fields(V& v, ExperimentConfig& s) {
   v("object", s.scene.object);
   v("controller", s.controller);
   v("output", s.output);
+  v("exploration", s.exploration);
   v("provenance", Ignored{});
 }
 

@@ -30,6 +30,13 @@ class Writer {
     write(field);
   }
   void operator()(std::string_view, Ignored) {}  // provenance is written by resolved_yaml
+  // The exploration section is written only when it differs from the defaults, so that a plain
+  // trial's resolved config is the same as before the section existed.
+  void operator()(std::string_view key, ExplorationConfig& field) {
+    if (!field.enabled && section_text(field) == section_text(default_exploration())) return;
+    out_ << YAML::Key << std::string(key) << YAML::Value;
+    write(field);
+  }
 
   void write(double v) { out_ << format_double(v); }
   void write(Degrees v) { out_ << format_double(degrees_for(v.rad)); }
@@ -37,6 +44,21 @@ class Writer {
   void write(uint64_t v) { out_ << std::to_string(v); }
   void write(bool v) { out_ << std::string(v ? "true" : "false"); }
   void write(const std::string& v) { out_ << v; }  // the emitter quotes where needed
+  void write(MeshPath v) { out_ << v.path; }
+  void write(MeshCollisionField v) {
+    out_ << (v.mode == MeshCollision::file ? "file:" + v.file : std::string(enum_name(v.mode)));
+  }
+  // An object's `mesh:` only for a mesh object (other objects' resolved configs stay as they were).
+  void operator()(std::string_view key, MeshConfig& field) {
+    if (!write_mesh_) return;
+    out_ << YAML::Key << std::string(key) << YAML::Value;
+    write_map(field, YAML::Flow);
+  }
+  void write(ObjectConfig& v) {
+    write_mesh_ = v.shape == ObjectShape::mesh;
+    write_map(v, YAML::Block);
+    write_mesh_ = false;
+  }
   void write(const Vec2& v) {
     out_ << YAML::Flow << YAML::BeginSeq << format_double(v.x) << format_double(v.y) << YAML::EndSeq;
   }
@@ -114,7 +136,19 @@ class Writer {
     out_ << node;
   }
 
+  static ExplorationConfig& default_exploration() {
+    static ExplorationConfig defaults;
+    return defaults;
+  }
+  static std::string section_text(ExplorationConfig& v) {
+    YAML::Emitter e;
+    Writer w(e);
+    w.write(v);
+    return e.c_str();
+  }
+
   YAML::Emitter& out_;
+  bool write_mesh_ = false;
 };
 
 }  // namespace

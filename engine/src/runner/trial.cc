@@ -4,6 +4,7 @@
 #include "core/errors.h"
 #include "core/rng.h"
 #include "objects/objects.h"
+#include "runner/exploration.h"
 #include "runner/output_files.h"
 #include "world/world.h"
 
@@ -114,6 +115,7 @@ bool interrupt_requested() { return g_interrupt.load(); }
 
 TrialSummary run_trial(const ExperimentConfig& config, const PluginRegistry& registry,
                        const TrialOptions& options) {
+  if (config.exploration.enabled) return run_exploration_trial(config, registry, options);
   const auto wall_start = std::chrono::steady_clock::now();
 
   // ---- set-up (may throw) -------------------------------------------------------------

@@ -58,7 +58,7 @@ TEST(ExperimentErrors, UnknownTopLevelKey) {
   EXPECT_THAT(problems("seed: 1\nduraton_s: 2\n"),
               ElementsAre("x.yaml:2:1: duraton_s: unknown key (did you mean 'duration_s'?); allowed keys: "
                           "name, description, seed, duration_s, world, hand, object, controller, "
-                          "output, provenance"));
+                          "output, exploration, provenance"));
 }
 
 TEST(ExperimentErrors, DuplicateAndNonScalarKeys) {
@@ -108,7 +108,7 @@ TEST(ExperimentErrors, EnumNames) {
               ElementsAre("x.yaml:5:29: hand.right.tip.shape: expected a tip shape, got a sequence; "
                           "allowed: flat, round",
                           "x.yaml:3:10: object.shape: 'square' is not a shape; allowed: sphere, disc, "
-                          "box, bar, compound",
+                          "box, bar, compound, mesh",
                           "x.yaml:4:21: object.features[0].kind: 'bump' is not a feature kind; allowed: "
                           "ridge, groove"));
 }
@@ -257,7 +257,7 @@ TEST(ExperimentErrors, SeveralErrorsInOneFileAreAllReported) {
                                 "allowed keys: time_step_s, substeps, gravity_m_s2, solver_iterations",
                             f + ":8:21: hand.left.link_lengths_m: expected 3 numbers, got 2",
                             f + ":11:10: object.shape: 'square' is not a shape; allowed: sphere, disc, box, "
-                                "bar, compound",
+                                "bar, compound, mesh",
                             f + ":2:13: duration_s: -1 is out of range; allowed (0, 3600] s",
                             f + ":9:21: hand.left.tip.radius_m: 0.5 is out of range; allowed [0.002, 0.2] m"));
     // what() has them all, one per line
@@ -382,7 +382,7 @@ TEST(ExperimentObjectFile, ProblemsInTheObjectFileAreLocatedThere) {
   EXPECT_THAT(file_problems("bad_object.yaml"),
               ElementsAre(obj + ":5:1: object.frction_static: unknown key (did you mean 'friction_static'?); "
                                 "allowed keys: name, shape, radius_m, size_m, depth_m, features, parts, mass_kg, "
-                                "friction_static, friction_kinetic, collision_margin_m, X_WO",
+                                "friction_static, friction_kinetic, collision_margin_m, X_WO, mesh",
                           obj + ":4:10: object.mass_kg: 20 is out of range; allowed (0, 10] kg"));
 }
 
@@ -424,6 +424,84 @@ TEST(ExperimentObjectFile, ShippedHoldBallExperimentLoads) {
   EXPECT_EQ(c.object_file, std::string(HAPTEX_SOURCE_DIR) + "/objects/ball.yaml");
   EXPECT_EQ(c.controller.params.at("normal_force_N").value, "0.3");
   EXPECT_EQ(c.controller.location.str(), path + ":15:11");
+}
+
+// ---- exploration section ------------------------------------------------------------------
+
+TEST(ExplorationSection, AbsentMeansDisabledAndTheResolvedConfigHasNoSection) {
+  const ExperimentConfig c = load_experiment_from_string("seed: 1\n", "x.yaml");
+  EXPECT_FALSE(c.exploration.enabled);
+  EXPECT_EQ(resolved_yaml(c).find("exploration"), std::string::npos);
+}
+
+TEST(ExplorationSection, IsReadAndRoundTrips) {
+  const std::string yaml =
+      "seed: 1\n"
+      "exploration:\n"
+      "  enabled: true\n"
+      "  direction: counter_clockwise\n"
+      "  planner: {plugin: haptex.planner.pure_rolling, params: {contact_speed_m_s: 0.02}}\n"
+      "  object_model: {shape: disc, radius_m: 0.02, mass_kg: 0.01}\n"
+      "  startup_duration_s: 0.1\n"
+      "  phase_time_limit_s: 5\n"
+      "  start_margin_deg: 12\n"
+      "  stop_margin_deg: 4\n"
+      "  workspace_limit_margin_deg: 2\n"
+      "  max_consecutive_bypasses: 3\n"
+      "  phase1_palm_contact: false\n"
+      "  stop_after_rotation_deg: 720\n"
+      "  max_phase1_rotation_deg: 45\n"
+      "  contact_travel_deg: 30\n"
+      "  normal_force_N: 0.4\n"
+      "  hold_force_N: 0.7\n"
+      "  internal_force_N: 0.8\n"
+      "  planner_mu: 0.9\n"
+      "  grasp_max_force_N: 4\n";
+  const ExperimentConfig c = load_experiment_from_string(yaml, "x.yaml");
+  const ExplorationConfig& e = c.exploration;
+  EXPECT_TRUE(e.enabled);
+  EXPECT_EQ(e.direction, ExplorationDirection::counter_clockwise);
+  EXPECT_EQ(e.planner.name, "haptex.planner.pure_rolling");
+  EXPECT_EQ(e.planner.params.at("contact_speed_m_s").value, "0.02");
+  EXPECT_EQ(e.planner.key_path, "exploration.planner");
+  EXPECT_EQ(e.object_model.shape, ObjectShape::disc);
+  EXPECT_EQ(e.object_model.radius_m, 0.02);
+  EXPECT_EQ(e.object_model.mass_kg, 0.01);
+  EXPECT_EQ(e.startup_duration_s, 0.1);
+  EXPECT_EQ(e.phase_time_limit_s, 5.0);
+  EXPECT_EQ(e.start_margin_deg, 12.0);
+  EXPECT_EQ(e.stop_margin_deg, 4.0);
+  EXPECT_EQ(e.workspace_limit_margin_deg, 2.0);
+  EXPECT_EQ(e.max_consecutive_bypasses, 3);
+  EXPECT_FALSE(e.phase1_palm_contact);
+  EXPECT_EQ(e.stop_after_rotation_deg, 720.0);
+  EXPECT_EQ(e.max_phase1_rotation_deg, 45.0);
+  EXPECT_EQ(e.contact_travel_deg, 30.0);
+  EXPECT_EQ(e.normal_force_N, 0.4);
+  EXPECT_EQ(e.hold_force_N, 0.7);
+  EXPECT_EQ(e.internal_force_N, 0.8);
+  EXPECT_EQ(e.planner_mu, 0.9);
+  EXPECT_EQ(e.grasp_max_force_N, 4.0);
+  const std::string text = resolved_yaml(c);
+  const ExperimentConfig again = load_experiment_from_string(text, "x.yaml");
+  EXPECT_EQ(resolved_yaml(again), text);
+  EXPECT_EQ(again.exploration.planner.params.at("contact_speed_m_s").value, "0.02");
+}
+
+TEST(ExplorationSection, UnknownKeysAndRangesAreLocated) {
+  EXPECT_THAT(problems("seed: 1\nexploration:\n  enabeld: true\n"),
+              ElementsAre(StartsWith("x.yaml:3:3: exploration.enabeld: unknown key (did you mean 'enabled'?); "
+                                     "allowed keys: enabled, direction, planner,")));
+  EXPECT_THAT(problems("seed: 1\nexploration:\n  direction: sideways\n"),
+              ElementsAre("x.yaml:3:14: exploration.direction: 'sideways' is not a direction; allowed: "
+                          "clockwise, counter_clockwise"));
+  EXPECT_THAT(problems("seed: 1\nexploration:\n  stop_margin_deg: 12\n"),
+              ElementsAre(HasSubstr("exploration.start_margin_deg: 10 (default) is out of range; allowed (12, 90] deg")));
+  EXPECT_THAT(problems("seed: 1\nexploration: {object_model: {shape: box}, normal_force_N: 0}\n"),
+              ElementsAre(HasSubstr("exploration.object_model.shape: 'box' is not a planner model; allowed: sphere, disc"),
+                          HasSubstr("exploration.normal_force_N: 0 is out of range; allowed (0, 5] N")));
+  EXPECT_THAT(problems("seed: 1\n", {"exploration.planner.colour=red"}),
+              ElementsAre(HasSubstr("exploration.planner.colour: unknown key; allowed keys: plugin, params")));
 }
 
 }  // namespace

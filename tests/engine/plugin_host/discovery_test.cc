@@ -116,9 +116,9 @@ TEST(PluginDiscovery, EachBrokenLibraryGivesItsExactProblem) {
                "no entry point 'haptex_plugin_entry': " + lib("haptex_test_missing_entry.so") +
                    ": undefined symbol: haptex_plugin_entry"),
           Pair(lib("haptex_test_wrong_abi.so"),
-               "ABI mismatch (plugin abi=999 scalar=8, host abi=1 scalar=8)"),
+               "ABI mismatch (plugin abi=999 scalar=8, host abi=" + std::to_string(HAPTEX_PLUGIN_ABI_VERSION) + " scalar=8)"),
           Pair(lib("haptex_test_wrong_scalar.so"),
-               "ABI mismatch (plugin abi=1 scalar=4, host abi=1 scalar=8)")));
+               "ABI mismatch (plugin abi=" + std::to_string(HAPTEX_PLUGIN_ABI_VERSION) + " scalar=4, host abi=" + std::to_string(HAPTEX_PLUGIN_ABI_VERSION) + " scalar=8)")));
   EXPECT_EQ(test_registry().problems().size(), 6u);  // one per library, none twice
 }
 

@@ -88,7 +88,7 @@ TEST(PluginRequire, UnknownNameIsAnInputErrorWithEverythingFound) {
   EXPECT_THAT(text, HasSubstr("\n  search path: " + kDir + "\n"));
   EXPECT_THAT(text, HasSubstr("\n  load problems (6):\n"));
   EXPECT_THAT(text, HasSubstr("\n    " + lib("haptex_test_wrong_abi.so") +
-                              ": ABI mismatch (plugin abi=999 scalar=8, host abi=1 scalar=8)\n"));
+                              ": ABI mismatch (plugin abi=999 scalar=8, host abi=" + std::to_string(HAPTEX_PLUGIN_ABI_VERSION) + " scalar=8)\n"));
   EXPECT_THAT(text, HasSubstr("\n    " + lib("haptex_test_missing_entry.so") +
                               ": no entry point 'haptex_plugin_entry': "));
   EXPECT_THAT(text, HasSubstr("\n  plugins found (5):\n"));

@@ -1,0 +1,898 @@
+#include "runner/exploration.h"
+
+#include "core/build_info.h"
+#include "core/errors.h"
+#include "core/rng.h"
+#include "grasp/friction_margin.h"
+#include "grasp/grasp_stability.h"
+#include "objects/objects.h"
+#include "phase/phase_machine.h"
+#include "runner/output_files.h"
+#include "world/world.h"
+
+#include <haptex/finger_kinematics.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <vector>
+
+namespace haptex {
+
+namespace {
+
+namespace kin = haptex::kinematics;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr uint64_t kControllerStream = 1;
+constexpr uint64_t kPlannerStream = 2;
+constexpr double kAtLimitTolerance_rad = 0.5 * kPi / 180.0;  // time-at-limit metric (as trial.cc)
+// A fingertip counts as out of contact only after this long without touching (Bullet drops and
+// re-creates manifold points from tick to tick while a soft pad rolls).
+constexpr double kContactLossDebounce_s = 0.03;
+// A phase's goal counts as reached this long after its planned motion has ended (settling).
+constexpr double kGoalSettle_s = 0.15;
+// The cycle starts at the latest this long after the trial start, touching or not.
+constexpr double kAcquireTimeout_s = 0.5;
+// A grasp whose required contact is missing gets this margin (certainly lost, finite for JSON).
+const double kNoGraspMargin_rad = -kPi / 2;
+const char* kFingerNames[2] = {"left", "right"};
+
+double wrap_pi(double a) { return std::remainder(a, 2.0 * kPi); }
+Vec2 sub(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
+Vec2 add(Vec2 a, Vec2 b) { return {a.x + b.x, a.y + b.y}; }
+Vec2 scale(Vec2 a, double s) { return {a.x * s, a.y * s}; }
+double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
+double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
+double norm(Vec2 a) { return std::hypot(a.x, a.y); }
+Vec2 unit_at(double angle) { return {std::cos(angle), std::sin(angle)}; }
+Vec2 to_vec(haptex_vec2 v) { return {v.x, v.y}; }
+haptex_vec2 to_c(Vec2 v) { return {v.x, v.y}; }
+
+// What the hand senses of its contacts with the object in one tick (the tactile and force
+// sensing the paper's hand has), without the object's true pose.
+struct Sensed {
+  std::array<bool, 2> tip_touch{false, false};  // this tick
+  std::array<Vec2, 2> p_WC_tip{};                // force-weighted contact point on the object
+  std::array<Vec2, 2> n_out_W_tip{};             // outward object normal there
+  std::array<double, 2> tip_normal_N{0, 0};
+  std::array<double, 2> tip_tangential_N{0, 0};
+  std::array<Vec2, 2> f_tip_on_object_W{};
+  std::array<int, 2> link_contacts{0, 0};
+  bool palm_touch = false;
+  Vec2 p_WC_palm{};
+  double palm_normal_N = 0.0;
+  Vec2 f_palm_on_object_W{};
+};
+
+Sensed sense(const haptex_world_view& view) {
+  Sensed s;
+  struct Acc {
+    double w = 0;
+    Vec2 p{}, n{};
+    int count = 0;
+  };
+  Acc tip[2], palm;
+  for (int i = 0; i < view.num_contacts; ++i) {
+    const haptex_contact& c = view.contacts[i];
+    const bool object_is_a = c.body_a.kind == HAPTEX_BODY_OBJECT;
+    const bool object_is_b = c.body_b.kind == HAPTEX_BODY_OBJECT;
+    if (!object_is_a && !object_is_b) continue;
+    if (c.normal_force_N <= 0.0 && c.penetration_m <= 0.0) continue;  // speculative, unloaded
+    const haptex_body_ref& other = object_is_a ? c.body_b : c.body_a;
+    const double sign = object_is_a ? 1.0 : -1.0;
+    const Vec2 n = to_vec(c.n_W);
+    const Vec2 t{-n.y, n.x};
+    const Vec2 f = scale(add(scale(n, c.normal_force_N), scale(t, c.tangential_force_N)), sign);
+    // n_W points from b into a: into the object when the object is a.
+    const Vec2 n_out = scale(n, -sign);
+    const Vec2 p = to_vec(object_is_a ? c.p_W_on_a : c.p_W_on_b);
+    const double w = std::max(c.normal_force_N, 1e-6);
+    Acc* acc = nullptr;
+    if (other.kind == HAPTEX_BODY_FINGER_LINK && other.finger >= 0 && other.finger < 2) {
+      if (other.link == HAPTEX_JOINTS_PER_FINGER - 1) {
+        acc = &tip[other.finger];
+        s.tip_normal_N[other.finger] += c.normal_force_N;
+        s.tip_tangential_N[other.finger] += sign * c.tangential_force_N;
+        s.f_tip_on_object_W[other.finger] = add(s.f_tip_on_object_W[other.finger], f);
+      } else {
+        s.link_contacts[other.finger] += 1;
+      }
+    } else if (other.kind == HAPTEX_BODY_PALM) {
+      acc = &palm;
+      s.palm_normal_N += c.normal_force_N;
+      s.f_palm_on_object_W = add(s.f_palm_on_object_W, f);
+    }
+    if (!acc) continue;
+    acc->w += w;
+    acc->p = add(acc->p, scale(p, w));
+    acc->n = add(acc->n, scale(n_out, w));
+    acc->count += 1;
+  }
+  for (int f = 0; f < 2; ++f) {
+    if (tip[f].count == 0) continue;
+    s.tip_touch[f] = true;
+    s.p_WC_tip[f] = scale(tip[f].p, 1.0 / tip[f].w);
+    const double nn = norm(tip[f].n);
+    s.n_out_W_tip[f] = nn > 0 ? scale(tip[f].n, 1.0 / nn) : Vec2{0, 1};
+  }
+  if (palm.count > 0) {
+    s.palm_touch = true;
+    s.p_WC_palm = scale(palm.p, 1.0 / palm.w);
+  }
+  return s;
+}
+
+// Running mean/min/max without storage.
+struct Stat {
+  double sum = 0, min = kInf, max = -kInf;
+  long count = 0;
+  void add(double v) {
+    if (!std::isfinite(v)) return;
+    sum += v;
+    min = std::min(min, v);
+    max = std::max(max, v);
+    ++count;
+  }
+  nlohmann::json json(double to_unit = 1.0) const {
+    if (!count) return nullptr;
+    return {{"mean", sum / static_cast<double>(count) * to_unit},
+            {"min", min * to_unit},
+            {"max", max * to_unit}};
+  }
+};
+
+std::string event_json(const haptex_world_view& view, const std::string& event,
+                       const nlohmann::json& details) {
+  nlohmann::json j = {{"t_s", view.time_s}, {"tick", view.tick}, {"event", event}};
+  for (auto it = details.begin(); it != details.end(); ++it) j[it.key()] = it.value();
+  return j.dump();
+}
+
+nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+int task_phase_of(ExplorationPhase p) {
+  switch (p) {
+    case ExplorationPhase::phase1: return HAPTEX_TASK_PHASE1;
+    case ExplorationPhase::phase2: return HAPTEX_TASK_PHASE2;
+    case ExplorationPhase::phase3: return HAPTEX_TASK_PHASE3;
+    case ExplorationPhase::terminated: break;
+  }
+  return HAPTEX_TASK_NONE;
+}
+
+// Perimeter coverage on the true contour, in 1 mm arc-length bins, per fingertip.
+class Coverage {
+ public:
+  explicit Coverage(const ObjectConfig& object) {
+    contour_ = true_contour(object, 2.5e-4);
+    num_bins_ = std::max(1, static_cast<int>(std::ceil(contour_.perimeter_m / 1e-3)));
+    for (auto& b : bins_) b.assign(static_cast<size_t>(num_bins_), 0);
+  }
+  // p_WC on the object surface; X_WO the object's true pose (scoring uses the truth).
+  void touch(int finger, Vec2 p_WC, const haptex_pose2& X_WO) {
+    const double c = std::cos(X_WO.theta_rad), s = std::sin(X_WO.theta_rad);
+    const Vec2 d{p_WC.x - X_WO.x_m, p_WC.y - X_WO.y_m};
+    const Vec2 p_O{c * d.x + s * d.y, -s * d.x + c * d.y};
+    size_t best = 0;
+    double best_d2 = kInf;
+    for (size_t i = 0; i < contour_.points_O.size(); ++i) {
+      const double dx = contour_.points_O[i].x - p_O.x, dy = contour_.points_O[i].y - p_O.y;
+      const double d2 = dx * dx + dy * dy;
+      if (d2 < best_d2) {
+        best_d2 = d2;
+        best = i;
+      }
+    }
+    if (contour_.points_O.empty() || best_d2 > 3e-3 * 3e-3) return;  // not on the surface
+    const int bin = std::min(num_bins_ - 1, static_cast<int>(contour_.arc_length_m[best] / 1e-3));
+    bins_[static_cast<size_t>(finger)][static_cast<size_t>(bin)] = 1;
+  }
+  double fraction(int finger) const {
+    long n = 0;
+    for (const char b : bins_[static_cast<size_t>(finger)]) n += b;
+    return static_cast<double>(n) / num_bins_;
+  }
+  double fraction_any() const {
+    long n = 0;
+    for (int i = 0; i < num_bins_; ++i) n += (bins_[0][static_cast<size_t>(i)] || bins_[1][static_cast<size_t>(i)]) ? 1 : 0;
+    return static_cast<double>(n) / num_bins_;
+  }
+  double perimeter_m() const { return contour_.perimeter_m; }
+  int num_bins() const { return num_bins_; }
+
+ private:
+  TrueContour contour_;
+  int num_bins_ = 1;
+  std::array<std::vector<char>, 2> bins_;
+};
+
+PhaseMachineConfig phase_config(const ExplorationConfig& e) {
+  PhaseMachineConfig c;
+  c.direction = e.direction == ExplorationDirection::clockwise ? RotationDirection::clockwise
+                                                               : RotationDirection::counter_clockwise;
+  c.hysteresis.start_margin_rad = deg_to_rad(e.start_margin_deg);
+  c.hysteresis.stop_margin_rad = deg_to_rad(e.stop_margin_deg);
+  c.startup_duration_s = e.startup_duration_s;
+  c.phase_time_limit_s = e.phase_time_limit_s;
+  c.workspace_limit_margin_rad = deg_to_rad(e.workspace_limit_margin_deg);
+  c.max_consecutive_bypasses = e.max_consecutive_bypasses;
+  c.phase1_palm_contact = e.phase1_palm_contact;
+  return c;
+}
+
+// The exploration state between ticks.
+class Explorer {
+ public:
+  Explorer(const ExperimentConfig& config, const haptex_world_view& view)
+      : e_(config.exploration), view_(view), palm_enabled_(config.scene.hand.palm.enabled) {
+    R_ = e_.object_model.radius_m;
+    mass_ = e_.object_model.mass_kg > 0 ? e_.object_model.mass_kg : view.object_mass_kg;
+    rotation_sign_ = e_.direction == ExplorationDirection::clockwise ? -1.0 : 1.0;
+  }
+
+  // ---- 1. sense
+  void sense_tick(double h) {
+    const Sensed now = sense(view_);
+    for (int f = 0; f < 2; ++f) {
+      if (now.tip_touch[f]) {
+        since_touch_s_[f] = 0;
+        p_WC_[f] = now.p_WC_tip[f];
+        n_out_[f] = now.n_out_W_tip[f];
+      } else {
+        since_touch_s_[f] += h;
+      }
+      ever_touched_[f] = ever_touched_[f] || now.tip_touch[f];
+      in_contact_[f] = ever_touched_[f] && since_touch_s_[f] < kContactLossDebounce_s;
+    }
+    sensed_ = now;
+    // the model's centre from each sensed contact: c = p − R n_out
+    Vec2 sum{};
+    int k = 0;
+    for (int f = 0; f < 2; ++f)
+      if (now.tip_touch[f]) {
+        sum = add(sum, sub(now.p_WC_tip[f], scale(now.n_out_W_tip[f], R_)));
+        ++k;
+      }
+    if (now.palm_touch) {
+      sum = add(sum, Vec2{now.p_WC_palm.x, now.p_WC_palm.y + R_});
+      ++k;
+    }
+    estimate_valid_ = k > 0;
+    if (k > 0) {
+      const Vec2 c = scale(sum, 1.0 / k);
+      if (has_centre_) {
+        const Vec2 v = scale(sub(c, c_), 1.0 / h);
+        v_c_ = add(scale(v_c_, 0.9), scale(v, 0.1));  // low-pass: contact points jitter
+      }
+      c_ = c;
+      has_centre_ = true;
+    }
+    // orientation from the holding fingers' contact velocities (no slip at a holding contact)
+    double omega_sum = 0;
+    int n_omega = 0;
+    for (int f = 0; f < 2; ++f) {
+      if (!now.tip_touch[f] || !roles_.finger_holds[static_cast<size_t>(f)]) continue;
+      const haptex_finger_state& finger = view_.fingers[f];
+      const haptex_pose2 X = kin::distal_link_pose_W(finger, kin::joint_positions_rad(finger));
+      const double cs = std::cos(X.theta_rad), sn = std::sin(X.theta_rad);
+      const Vec2 d = sub(now.p_WC_tip[f], Vec2{X.x_m, X.y_m});
+      const haptex_vec2 p_L2P{cs * d.x + sn * d.y, -sn * d.x + cs * d.y};
+      const kin::Jacobian3 J = kin::distal_point_jacobian_W(finger, p_L2P);
+      Vec2 v{};
+      for (int j = 0; j < 3; ++j) {
+        v.x += J[0][j] * finger.qd_rad_s[j];
+        v.y += J[1][j] * finger.qd_rad_s[j];
+      }
+      const Vec2 r = sub(now.p_WC_tip[f], c_);
+      const double r2 = dot(r, r);
+      if (r2 < 1e-8) continue;
+      omega_sum += cross(r, sub(v, v_c_)) / r2;
+      ++n_omega;
+    }
+    const double omega = n_omega ? omega_sum / n_omega : 0.0;
+    omega_est_ = 0.8 * omega_est_ + 0.2 * omega;
+    theta_est_ += omega_est_ * h;
+  }
+
+  haptex_object_estimate estimate() const {
+    haptex_object_estimate o{};
+    o.X_WO = {c_.x, c_.y, theta_est_};
+    o.V_WO = {v_c_.x, v_c_.y, omega_est_};
+    o.radius_m = R_;
+    o.mass_kg = mass_;
+    o.valid = estimate_valid_ ? 1 : 0;
+    return o;
+  }
+
+  // ---- grasp margins (friction margin under gravity and the moving finger's push)
+  GraspContact tip_grasp_contact(int f) const {
+    return GraspContact{p_WC_[f], scale(n_out_[f], -1.0), e_.planner_mu};
+  }
+  GraspContact palm_grasp_contact() const {
+    // measured when touching, else where the model would touch the palm
+    const Vec2 p = sensed_.palm_touch ? sensed_.p_WC_palm : Vec2{c_.x, view_.palm_top_y_m};
+    return GraspContact{p, Vec2{0, 1}, e_.planner_mu};
+  }
+  double margin_of(std::span<const GraspContact> contacts, Vec2 extra_force_W, Vec2 extra_at_W) const {
+    ObjectWrench w = gravity_wrench(mass_, Vec2{view_.gravity_W_m_s2.x, view_.gravity_W_m_s2.y}, c_, c_);
+    w.f_W_N = add(w.f_W_N, extra_force_W);
+    w.tau_R_Nm += cross(sub(extra_at_W, c_), extra_force_W);
+    FrictionMarginOptions opt;
+    opt.f_max_N = e_.grasp_max_force_N;
+    opt.p_WR_m = c_;
+    opt.rho_m = R_;
+    opt.tolerance_rad = 1e-6;
+    const FrictionMargin m = friction_margin(contacts, w, opt);
+    if (!m.valid) return kNoGraspMargin_rad;
+    return std::max(m.margin_rad, kNoGraspMargin_rad);
+  }
+  // Margin of the grasp of `phase` at the current configuration. `measured_push`: the moving
+  // finger's push is its measured force (current grasp) or the nominal normal force (prediction).
+  double grasp_margin(ExplorationPhase phase, bool measured_push) const {
+    if (phase == ExplorationPhase::phase1) {
+      if (!in_contact_[0] || !in_contact_[1]) return kNoGraspMargin_rad;
+      const GraspContact cs[2] = {tip_grasp_contact(0), tip_grasp_contact(1)};
+      return margin_of(cs, Vec2{}, c_);
+    }
+    if (!palm_enabled_) return kNoGraspMargin_rad;
+    const int holder = phase == ExplorationPhase::phase2 ? 0 : 1;
+    const int mover = 1 - holder;
+    if (!in_contact_[holder]) return kNoGraspMargin_rad;
+    const GraspContact cs[2] = {tip_grasp_contact(holder), palm_grasp_contact()};
+    Vec2 push{}, at = c_;
+    if (in_contact_[mover]) {
+      push = measured_push ? sensed_.f_tip_on_object_W[mover]
+                           : scale(n_out_[mover], -e_.normal_force_N);
+      at = p_WC_[mover];
+    }
+    return margin_of(cs, push, at);
+  }
+
+  // ---- workspace: joint margins, and the pad's own extent (a contact at the pad's edge)
+  double joint_margin(int f) const { return kin::workspace_margin_rad(view_.fingers[f]); }
+  bool contact_at_pad_edge(int f) const {
+    if (!in_contact_[f]) return false;
+    const haptex_finger_state& finger = view_.fingers[f];
+    const haptex_pose2 X_WT = kin::tip_pose_W(finger);
+    const Vec2 y_T{-std::sin(X_WT.theta_rad), std::cos(X_WT.theta_rad)};
+    if (finger.tip_shape == HAPTEX_TIP_ROUND && finger.tip_radius_m > 0) {
+      const Vec2 a = to_vec(kin::tip_arc_centre_W(finger));
+      const Vec2 d = sub(p_WC_[f], a);
+      const double along = std::asin(std::clamp(dot(d, y_T) / finger.tip_radius_m, -1.0, 1.0));
+      const double edge = std::asin(std::min(1.0, finger.tip_half_width_m / finger.tip_radius_m));
+      return std::abs(along) > 0.85 * edge;
+    }
+    return std::abs(dot(sub(p_WC_[f], Vec2{X_WT.x_m, X_WT.y_m}), y_T)) > 0.85 * finger.tip_half_width_m;
+  }
+
+  // Contact angle of finger f around the model, in the object (model) frame.
+  double contact_angle_O(int f) const {
+    const Vec2 d = sub(p_WC_[f], c_);
+    return std::atan2(d.y, d.x) - theta_est_;
+  }
+
+  const ExplorationConfig& e_;
+  const haptex_world_view& view_;
+  bool palm_enabled_;
+  double R_ = 0.02, mass_ = 0.0, rotation_sign_ = -1.0;
+  Sensed sensed_{};
+  std::array<double, 2> since_touch_s_{kInf, kInf};
+  std::array<bool, 2> ever_touched_{false, false};
+  std::array<bool, 2> in_contact_{false, false};
+  std::array<Vec2, 2> p_WC_{}, n_out_{};
+  Vec2 c_{}, v_c_{};
+  bool has_centre_ = false, estimate_valid_ = false;
+  double theta_est_ = 0.0, omega_est_ = 0.0;
+  PhaseRoles roles_{};
+};
+
+}  // namespace
+
+TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginRegistry& registry,
+                                   const TrialOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const ExplorationConfig& ex = config.exploration;
+
+  // ---- set-up (may throw) -------------------------------------------------------------
+  const DiscoveredPlugin& controller_plugin = registry.require(config.controller, HAPTEX_KIND_CONTROLLER);
+  const ResolvedParams controller_params = ResolvedParams::resolve(*controller_plugin.descriptor, config.controller);
+  const DiscoveredPlugin& planner_plugin = registry.require(ex.planner, HAPTEX_KIND_PLANNER);
+  const ResolvedParams planner_params = ResolvedParams::resolve(*planner_plugin.descriptor, ex.planner);
+  PhaseMachine machine(phase_config(ex));  // throws ConfigError for a bad config
+
+  const bool write = !options.run_directory.empty();
+  const std::string dir = options.run_directory;
+  if (write) make_directories(dir);
+  {
+    std::map<std::string, std::string> provenance = {
+        {"haptex_version", haptex_version()},
+        {"compiler", compiler_id()},
+        {"build", build_type()},
+        {"controller_plugin_version", controller_plugin.descriptor->version},
+        {"controller_plugin_library", controller_plugin.library_path},
+        {"planner_plugin_version", planner_plugin.descriptor->version},
+        {"planner_plugin_library", planner_plugin.library_path},
+    };
+    ExperimentConfig resolved = config;
+    for (const auto& [name, text] : controller_params.as_text())
+      if (!resolved.controller.params.count(name)) resolved.controller.params[name] = RawParam{text, true, {}};
+    for (const auto& [name, text] : planner_params.as_text())
+      if (!resolved.exploration.planner.params.count(name))
+        resolved.exploration.planner.params[name] = RawParam{text, true, {}};
+    if (write) write_file_atomically(dir + "/config.resolved.yaml", resolved_yaml(resolved, provenance));
+  }
+
+  World world(config.scene);
+  Rng trial_rng(config.seed);
+  Rng controller_rng = trial_rng.fork(kControllerStream);
+  Rng planner_rng = trial_rng.fork(kPlannerStream);
+  PluginInstance controller = PluginInstance::create(controller_plugin, controller_params);
+  PluginInstance planner = PluginInstance::create(planner_plugin, planner_params);
+  Coverage coverage(config.scene.object);
+
+  EventLog events;
+  CsvWriter timeseries;
+  if (write) events.open(dir + "/events.jsonl");
+
+  std::vector<std::string> columns = {
+      "time_s", "tick", "phase", "ramp_weight", "object_x_m", "object_y_m", "object_theta_rad",
+      "est_x_m", "est_y_m", "est_theta_rad", "hold_margin_deg", "next_margin_deg",
+      "bypass_margin_deg", "palm_normal_force_N"};
+  for (const char* f : kFingerNames) {
+    for (int j = 0; j < HAPTEX_JOINTS_PER_FINGER; ++j) {
+      columns.push_back(std::string(f) + "_q" + std::to_string(j) + "_rad");
+      columns.push_back(std::string(f) + "_tau" + std::to_string(j) + "_Nm");
+    }
+    for (const char* suffix : {"_tip_x_m", "_tip_y_m", "_tip_theta_rad", "_tip_normal_force_N",
+                               "_tip_tangential_force_N", "_workspace_margin_deg", "_link_contacts"})
+      columns.push_back(std::string(f) + suffix);
+  }
+  const std::string reset_error = controller.reset(world.view());
+  const std::string planner_reset_error = planner.reset(world.view());
+  const haptex_channels* channels = controller.channels();
+  const int num_channels = channels ? std::clamp<int>(channels->count, 0, HAPTEX_MAX_CHANNELS) : 0;
+  for (int i = 0; i < num_channels; ++i)
+    columns.push_back(std::string("controller_") +
+                      (channels->names[i] ? channels->names[i] : ("channel" + std::to_string(i))));
+  if (write) timeseries.open(dir + "/timeseries.csv", columns);
+  std::vector<double> row(columns.size(), kNaN);
+
+  const haptex_world_view& view = world.view();
+  events.write(event_json(view, "trial_start",
+                          {{"seed", config.seed},
+                           {"experiment", config.name},
+                           {"controller", config.controller.name},
+                           {"planner", ex.planner.name},
+                           {"direction", ex.direction == ExplorationDirection::clockwise ? "clockwise"
+                                                                                          : "counter_clockwise"}}));
+
+  // ---- the loop (nothing below throws) ------------------------------------------------------
+  const double h = config.scene.world.time_step_s;
+  const long total_ticks = std::max(1L, std::lround(config.duration_s / h));
+  const haptex_pose2 X_WO_initial = view.X_WO;
+  Explorer x(config, view);
+
+  std::string status = "completed";
+  std::string reason = "duration reached";
+  if (!reset_error.empty() || !planner_reset_error.empty()) {
+    status = "failed";
+    reason = reset_error.empty() ? planner_reset_error : reset_error;
+  }
+
+  haptex_task task{};
+  task.struct_size = sizeof(haptex_task);
+  task.moving_finger = -1;
+  haptex_commands commands{};
+  haptex_controller_input input{};
+  input.view = &view;
+  input.rng = controller_rng.c_handle();
+  input.task = &task;
+
+  // the running phase's plan
+  haptex_planner_output plan{};
+  double phase_start_theta_est = 0.0;
+  Vec2 phase_start_centre{};
+  double move_start_angle_O = 0.0, move_duration_s = 0.0;
+  std::array<double, 2> margin_at_phase_start{kInf, kInf};
+  std::array<double, 2> ws_min_in_phase{kInf, kInf};
+  uint64_t phase_index = 0;
+  bool need_plan = true;
+  bool acquired = false;
+  Vec2 home_centre{};  // phase 1 brings the object back to where the grasp was made
+
+  Stat hold_margin_stat, next_margin_stat;
+  long ticks_below_stop = 0, ticks_at_limit = 0, ticks_with_link_contacts = 0, ticks_measured = 0;
+  long grasp_lost_events = 0;
+  double min_hold_margin = kInf;
+  std::array<Stat, 2> normal_force_moving;
+  nlohmann::json phases_log = nlohmann::json::array();
+  double phase_start_time = 0.0, phase_start_theta_true = X_WO_initial.theta_rad;
+  double theta_true_unwrapped = X_WO_initial.theta_rad, last_theta_true = X_WO_initial.theta_rad;
+  bool rotation_goal_reached = false;
+  std::array<bool, 2> tip_in_contact_logged{false, false};
+  const double stop_after_rad = deg_to_rad(ex.stop_after_rotation_deg);
+  const double stop_margin_rad = deg_to_rad(ex.stop_margin_deg);
+
+  long tick = 0;
+  for (; status == "completed" && tick < total_ticks; ++tick) {
+    if (interrupt_requested()) {
+      status = "interrupted";
+      reason = "interrupted by signal";
+      break;
+    }
+    // ---- 1. sense
+    x.sense_tick(h);
+    const ExplorationPhase phase_now = machine.phase();
+    const PhaseRoles roles_now = PhaseMachine::roles(phase_now, ex.phase1_palm_contact);
+
+    // The cycle starts once the initial grasp is made (both fingertips touch; tick 0 sees no
+    // contacts yet) or after kAcquireTimeout_s, whichever is first.
+    if (!acquired) {
+      acquired = (x.in_contact_[0] && x.in_contact_[1]) || view.time_s >= kAcquireTimeout_s;
+      if (!acquired) {
+        task.phase = HAPTEX_TASK_PHASE1;
+        task.phase_index = 0;
+        for (int f = 0; f < 2; ++f) task.finger_holds[f] = 1;
+        task.moving_finger = -1;
+        task.palm_contact = ex.phase1_palm_contact ? 1 : 0;
+        task.ramp_weight = 1.0;
+        task.object = x.estimate();
+        task.X_WO_target = task.object.X_WO;
+        task.V_WO_target = {0, 0, 0};
+        task.internal_force_N = ex.internal_force_N;
+        task.hold_force_N = ex.hold_force_N;
+        task.normal_force_N = ex.normal_force_N;
+        commands = haptex_commands{};
+        const std::string err = controller.step(&input, &commands);
+        const StepReport rep = err.empty() ? world.step(commands) : StepReport{false, err};
+        if (!rep.ok) {
+          status = "failed";
+          reason = rep.reason;
+          break;
+        }
+        continue;
+      }
+      events.write(event_json(view, "grasp_acquired", {{"left", x.in_contact_[0]}, {"right", x.in_contact_[1]}}));
+      home_centre = x.c_;
+      phase_start_time = view.time_s;
+    }
+    // ---- 2. phase machine (measurements of the current phase)
+    PhaseMeasurement m;
+    m.time_s = view.time_s;
+    bool pad_edge = false;
+    for (int f = 0; f < 2; ++f) {
+      const double margin = x.joint_margin(f);
+      ws_min_in_phase[f] = std::min(ws_min_in_phase[f], margin);
+      // A finger that starts a phase at a limit and moves away from it is not "at" it: only a
+      // margin that shrank during this phase ends the phase.
+      const bool approached = margin < margin_at_phase_start[f] - deg_to_rad(0.5);
+      m.workspace_margin_rad[f] = approached ? margin : std::max(margin, deg_to_rad(ex.workspace_limit_margin_deg) + 1e-6);
+      if (roles_now.workspace_counts[static_cast<size_t>(f)] && x.contact_at_pad_edge(f) &&
+          view.time_s - phase_start_time > ex.startup_duration_s)
+        pad_edge = true;
+    }
+    m.moving_finger_at_limit = pad_edge;
+    m.hold_margin_rad = x.grasp_margin(phase_now, true);
+    const ExplorationPhase next = PhaseMachine::nominal_next(phase_now, machine.config().direction);
+    const ExplorationPhase bypass = PhaseMachine::bypass_target(phase_now, machine.config().direction);
+    m.next_grasp_margin_rad = x.grasp_margin(next, false);
+    m.bypass_grasp_margin_rad = x.grasp_margin(bypass, false);
+    const double t_in_phase = view.time_s - phase_start_time;
+    if (phase_now == ExplorationPhase::phase1) {
+      const double planned_end = ex.startup_duration_s + std::abs(plan.object_rotation_rad) /
+                                                             std::max(1e-6, std::abs(plan.object_rotation_rate_rad_s));
+      m.goal_reached = !need_plan && t_in_phase > planned_end + kGoalSettle_s;
+    } else {
+      m.goal_reached = !need_plan && t_in_phase > ex.startup_duration_s + move_duration_s + kGoalSettle_s;
+    }
+    const PhaseStepOutput out = machine.step(m);
+    if (out.status == PhaseStepStatus::failed) {
+      status = "failed";
+      reason = std::string("phase machine: ") + out.message;
+      break;
+    }
+    if (out.transitioned) {
+      const PhaseTransition& tr = out.transition;
+      if (tr.event == PhaseEndEvent::grasp_lost) ++grasp_lost_events;
+      nlohmann::json rec = {{"from", to_string(tr.from)},
+                            {"to", to_string(tr.to)},
+                            {"end_event", to_string(tr.event)},
+                            {"bypass", tr.is_bypass},
+                            {"figure2_label", tr.figure2_label},
+                            {"reason", tr.reason},
+                            {"detail", tr.detail},
+                            {"time_in_phase_s", tr.time_in_phase_s},
+                            {"hold_margin_deg", finite_or_null(rad_to_deg(tr.hold_margin_rad))},
+                            {"next_grasp_margin_deg", finite_or_null(rad_to_deg(tr.next_grasp_margin_rad))},
+                            {"bypass_grasp_margin_deg", finite_or_null(rad_to_deg(m.bypass_grasp_margin_rad))},
+                            {"workspace_margin_deg", {rad_to_deg(x.joint_margin(0)), rad_to_deg(x.joint_margin(1))}},
+                            {"pad_edge", pad_edge}};
+      events.write(event_json(view, tr.to == ExplorationPhase::terminated ? "exploration_terminated"
+                                                                         : "phase_transition",
+                              rec));
+      nlohmann::json ph = {{"phase", to_string(tr.from)},
+                           {"start_s", phase_start_time},
+                           {"duration_s", tr.time_in_phase_s},
+                           {"end_event", to_string(tr.event)},
+                           {"object_rotation_deg", rad_to_deg(theta_true_unwrapped - phase_start_theta_true)},
+                           {"planned_rotation_deg", tr.from == ExplorationPhase::phase1 ? nlohmann::json(rad_to_deg(plan.object_rotation_rad)) : nlohmann::json(nullptr)},
+                           {"region", plan.region},
+                           {"min_workspace_margin_deg", {rad_to_deg(ws_min_in_phase[0]), rad_to_deg(ws_min_in_phase[1])}}};
+      phases_log.push_back(ph);
+      need_plan = true;
+      phase_start_time = view.time_s;
+      phase_start_theta_true = theta_true_unwrapped;
+    }
+    if (machine.terminated()) {
+      status = "terminated";
+      reason = machine.termination_reason();
+      break;
+    }
+    x.roles_ = out.roles;
+
+    // ---- planning at the start of each phase, from the model
+    if (need_plan) {
+      need_plan = false;
+      ++phase_index;
+      for (int f = 0; f < 2; ++f) {
+        margin_at_phase_start[f] = x.joint_margin(f);
+        ws_min_in_phase[f] = margin_at_phase_start[f];
+      }
+      haptex_planner_input pin{};
+      pin.view = &view;
+      pin.rng = planner_rng.c_handle();
+      pin.phase = task_phase_of(out.phase);
+      pin.moving_finger = out.roles.moving_finger;
+      pin.direction = ex.direction == ExplorationDirection::clockwise ? 0 : 1;
+      pin.object = x.estimate();
+      pin.mu = ex.planner_mu;
+      for (int f = 0; f < 2; ++f) {
+        pin.tip_in_contact[f] = x.in_contact_[f] ? 1 : 0;
+        pin.p_WC_tip[f] = to_c(x.p_WC_[f]);
+        pin.n_C_W_tip[f] = to_c(x.n_out_[f]);
+      }
+      pin.max_object_rotation_rad = deg_to_rad(ex.max_phase1_rotation_deg);
+      if (out.roles.moving_finger >= 0) {
+        const int mf = out.roles.moving_finger;
+        pin.start_contact_angle_O_rad = x.contact_angle_O(mf);
+        // the moving finger travels toward the top of the object (away from the palm): there a
+        // contact makes a stable grasp with the palm for the next phase
+        const double world_angle = pin.start_contact_angle_O_rad + x.theta_est_;
+        const double toward_top = wrap_pi(kPi / 2 - world_angle) >= 0 ? 1.0 : -1.0;
+        pin.goal_contact_angle_O_rad = pin.start_contact_angle_O_rad + toward_top * deg_to_rad(ex.contact_travel_deg);
+      }
+      plan = haptex_planner_output{};
+      plan.region = HAPTEX_PLANNER_NO_REGION;
+      const std::string perr = planner.step(&pin, &plan);
+      if (!perr.empty()) {
+        status = "failed";
+        reason = perr;
+        break;
+      }
+      phase_start_theta_est = x.theta_est_;
+      phase_start_centre = x.c_;
+      if (out.roles.moving_finger >= 0) {
+        move_start_angle_O = pin.start_contact_angle_O_rad;
+        const double travel_m = std::abs(plan.final_contact_angle_O_rad - move_start_angle_O) * x.R_;
+        move_duration_s = plan.contact_speed_m_s > 0 ? travel_m / plan.contact_speed_m_s : 0.0;
+      }
+      events.write(event_json(view, "phase_start",
+                              {{"phase", to_string(out.phase)},
+                               {"phase_index", phase_index},
+                               {"planned_rotation_deg", rad_to_deg(plan.object_rotation_rad)},
+                               {"planned_rotation_rate_deg_s", rad_to_deg(plan.object_rotation_rate_rad_s)},
+                               {"start_contact_angle_O_deg", rad_to_deg(pin.start_contact_angle_O_rad)},
+                               {"final_contact_angle_O_deg", rad_to_deg(plan.final_contact_angle_O_rad)},
+                               {"tip_theta_start_deg", rad_to_deg(plan.tip_theta_start_W_rad)},
+                               {"tip_theta_final_deg", rad_to_deg(plan.tip_theta_final_W_rad)},
+                               {"region", plan.region},
+                               {"object_estimate", {x.c_.x, x.c_.y, x.theta_est_}}}));
+    }
+
+    // ---- the task for this tick
+    task.phase = task_phase_of(out.phase);
+    task.phase_index = phase_index;
+    for (int f = 0; f < 2; ++f) task.finger_holds[f] = out.roles.finger_holds[static_cast<size_t>(f)] ? 1 : 0;
+    task.moving_finger = out.roles.moving_finger;
+    task.palm_holds = out.roles.palm_holds ? 1 : 0;
+    task.palm_contact = out.roles.palm_contact ? 1 : 0;
+    task.ramp_weight = out.ramp_weight;
+    task.time_in_phase_s = out.time_in_phase_s;
+    task.object = x.estimate();
+    task.internal_force_N = ex.internal_force_N;
+    task.hold_force_N = ex.hold_force_N;
+    task.normal_force_N = ex.normal_force_N;
+    const double t_move = std::max(0.0, out.time_in_phase_s - ex.startup_duration_s);
+    if (out.phase == ExplorationPhase::phase1) {
+      const double rate = std::abs(plan.object_rotation_rate_rad_s);
+      const double turned = std::min(std::abs(plan.object_rotation_rad), rate * t_move);
+      const double sign = plan.object_rotation_rad < 0 ? -1.0 : 1.0;
+      const bool moving = turned < std::abs(plan.object_rotation_rad);
+      task.X_WO_target = {home_centre.x, home_centre.y, phase_start_theta_est + sign * turned};
+      task.V_WO_target = {0.0, 0.0, moving && t_move > 0 ? sign * rate : 0.0};
+    } else {
+      const double s = move_duration_s > 0 ? std::clamp(t_move / move_duration_s, 0.0, 1.0) : 1.0;
+      const double angle_O = move_start_angle_O + s * (plan.final_contact_angle_O_rad - move_start_angle_O);
+      const Vec2 n = unit_at(angle_O + x.theta_est_);
+      task.contact_angle_O_rad = angle_O;
+      task.p_WC_target = to_c(add(x.c_, scale(n, x.R_)));
+      task.n_C_W_target = to_c(n);
+      task.tip_theta_W_target_rad = plan.tip_theta_start_W_rad + s * (plan.tip_theta_final_W_rad - plan.tip_theta_start_W_rad);
+      task.X_WO_target = {phase_start_centre.x, phase_start_centre.y, phase_start_theta_est};
+      task.V_WO_target = {0, 0, 0};
+    }
+
+    // ---- 3. controller
+    commands = haptex_commands{};
+    const std::string step_error = controller.step(&input, &commands);
+    if (!step_error.empty()) {
+      status = "failed";
+      reason = step_error;
+      break;
+    }
+    // ---- 4. physics
+    const StepReport report = world.step(commands);
+    if (!report.ok) {
+      status = "failed";
+      reason = report.reason;
+      break;
+    }
+
+    // ---- metrics of the new state
+    theta_true_unwrapped += wrap_pi(view.X_WO.theta_rad - last_theta_true);
+    last_theta_true = view.X_WO.theta_rad;
+    const Sensed after = sense(view);
+    for (int f = 0; f < 2; ++f) {
+      if (after.tip_touch[f]) coverage.touch(f, after.p_WC_tip[f], view.X_WO);
+      if (after.tip_touch[f] != tip_in_contact_logged[f]) {
+        tip_in_contact_logged[f] = after.tip_touch[f];
+        events.write(event_json(view, after.tip_touch[f] ? "tip_contact_made" : "tip_contact_lost",
+                                {{"finger", kFingerNames[f]}}));
+      }
+      if (out.roles.moving_finger == f && t_move > 0) normal_force_moving[f].add(after.tip_normal_N[f]);
+    }
+    hold_margin_stat.add(m.hold_margin_rad);
+    next_margin_stat.add(m.next_grasp_margin_rad);
+    min_hold_margin = std::min(min_hold_margin, m.hold_margin_rad);
+    ++ticks_measured;
+    if (m.hold_margin_rad < stop_margin_rad) ++ticks_below_stop;
+    bool at_limit = false;
+    for (const haptex_finger_state& finger : view.fingers)
+      at_limit = at_limit || kin::workspace_margin_rad(finger) < kAtLimitTolerance_rad;
+    ticks_at_limit += at_limit ? 1 : 0;
+    ticks_with_link_contacts += (after.link_contacts[0] + after.link_contacts[1]) > 0 ? 1 : 0;
+
+    if (timeseries.enabled() && tick % config.output.timeseries_every_ticks == 0) {
+      size_t k = 0;
+      row[k++] = view.time_s;
+      row[k++] = static_cast<double>(view.tick);
+      row[k++] = task.phase;
+      row[k++] = task.ramp_weight;
+      row[k++] = view.X_WO.x_m;
+      row[k++] = view.X_WO.y_m;
+      row[k++] = theta_true_unwrapped;
+      row[k++] = x.c_.x;
+      row[k++] = x.c_.y;
+      row[k++] = x.theta_est_;
+      row[k++] = rad_to_deg(m.hold_margin_rad);
+      row[k++] = rad_to_deg(m.next_grasp_margin_rad);
+      row[k++] = rad_to_deg(m.bypass_grasp_margin_rad);
+      row[k++] = after.palm_normal_N;
+      for (int f = 0; f < 2; ++f) {
+        const haptex_finger_state& finger = view.fingers[f];
+        for (int j = 0; j < HAPTEX_JOINTS_PER_FINGER; ++j) {
+          row[k++] = finger.q_rad[j];
+          row[k++] = finger.tau_applied_Nm[j];
+        }
+        row[k++] = finger.X_WT.x_m;
+        row[k++] = finger.X_WT.y_m;
+        row[k++] = finger.X_WT.theta_rad;
+        row[k++] = after.tip_normal_N[f];
+        row[k++] = after.tip_tangential_N[f];
+        row[k++] = rad_to_deg(kin::workspace_margin_rad(finger));
+        row[k++] = after.link_contacts[f];
+      }
+      for (int i = 0; i < num_channels; ++i) row[k++] = channels->values[i];
+      timeseries.write_row(row.data());
+    }
+    if (options.print_progress && tick % 1000 == 999) {
+      std::fprintf(stderr, "\r  t = %.1f / %.1f s  %s  rotation %.0f deg", view.time_s, config.duration_s,
+                   to_string(machine.phase()), rad_to_deg(theta_true_unwrapped - X_WO_initial.theta_rad));
+      std::fflush(stderr);
+    }
+    // the exploration's goal: the object has turned far enough (in the cycle's direction), and
+    // the cycle has come back to phase 1 (a finished cycle)
+    const double turned = x.rotation_sign_ * (theta_true_unwrapped - X_WO_initial.theta_rad);
+    if (turned >= stop_after_rad && !rotation_goal_reached) {
+      rotation_goal_reached = true;
+      events.write(event_json(view, "rotation_goal_reached", {{"object_rotation_deg", rad_to_deg(turned)}}));
+    }
+    if (rotation_goal_reached && out.transitioned && out.phase == ExplorationPhase::phase1) {
+      status = "completed";
+      reason = "object turned stop_after_rotation_deg and the cycle returned to phase 1";
+      ++tick;
+      break;
+    }
+  }
+  if (options.print_progress) std::fprintf(stderr, "\n");
+  if (status == "completed" && reason == "duration reached" && !machine.terminated())
+    reason = "duration reached (time limit)";
+  // the running phase, as far as it got
+  phases_log.push_back({{"phase", to_string(machine.phase())},
+                        {"start_s", phase_start_time},
+                        {"duration_s", view.time_s - phase_start_time},
+                        {"end_event", machine.terminated() ? "terminated" : "trial_end"},
+                        {"object_rotation_deg", rad_to_deg(theta_true_unwrapped - phase_start_theta_true)},
+                        {"region", plan.region}});
+
+  timeseries.close();
+  events.write(event_json(view, "trial_end", {{"status", status}, {"reason", reason}}));
+  events.close();
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+
+  // ---- summary ------------------------------------------------------------------------------
+  const PhaseCounts& counts = machine.counts();
+  nlohmann::json summary;
+  summary["status"] = status;
+  summary["termination_reason"] = reason;
+  summary["experiment"] = config.name;
+  summary["seed"] = config.seed;
+  summary["sim_time_s"] = view.time_s;
+  summary["wall_time_s"] = wall_s;
+  summary["steps"] = tick;
+  summary["real_time_factor"] = wall_s > 0 ? nlohmann::json(view.time_s / wall_s) : nlohmann::json(nullptr);
+  summary["controller"] = {{"name", config.controller.name}, {"version", controller_plugin.descriptor->version}};
+  summary["planner"] = {{"name", ex.planner.name}, {"version", planner_plugin.descriptor->version}};
+  summary["phase_counts"] = {{"phase1", counts.entries[0]}, {"phase2", counts.entries[1]}, {"phase3", counts.entries[2]}};
+  summary["transitions"] = counts.transitions;
+  summary["bypass_count"] = counts.bypasses;
+  summary["cycles"] = counts.cycles;
+  summary["exploration_terminated"] = machine.terminated();
+  summary["grasp_lost_events"] = grasp_lost_events;
+  const double total_rotation = theta_true_unwrapped - X_WO_initial.theta_rad;
+  summary["object_rotation_deg"] = rad_to_deg(total_rotation);
+  summary["object_rotation_in_direction_deg"] = rad_to_deg(x.rotation_sign_ * total_rotation);
+  summary["coverage"] = {{"perimeter_m", coverage.perimeter_m()},
+                         {"bin_m", 1e-3},
+                         {"bins", coverage.num_bins()},
+                         {"left", coverage.fraction(0)},
+                         {"right", coverage.fraction(1)},
+                         {"either", coverage.fraction_any()},
+                         {"note", "fraction of the true contour's 1 mm arc-length bins touched by each "
+                                  "fingertip (contact points mapped into the true object frame); the "
+                                  "whole contour, not only the r_f-accessible part"}};
+  summary["grasp_margin_deg"] = {{"hold", hold_margin_stat.json(180.0 / kPi)},
+                                 {"next", next_margin_stat.json(180.0 / kPi)},
+                                 {"hold_min", finite_or_null(rad_to_deg(min_hold_margin))},
+                                 {"time_below_stop_s", static_cast<double>(ticks_below_stop) * h},
+                                 {"fraction_below_stop", ticks_measured ? static_cast<double>(ticks_below_stop) / ticks_measured : 0.0}};
+  summary["moving_finger_normal_force_N"] = {{"left", normal_force_moving[0].json()},
+                                             {"right", normal_force_moving[1].json()},
+                                             {"target", ex.normal_force_N}};
+  summary["time_at_joint_limits_s"] = static_cast<double>(ticks_at_limit) * h;
+  summary["time_with_link_contacts_s"] = static_cast<double>(ticks_with_link_contacts) * h;
+  summary["object_final_offset_m"] = std::hypot(view.X_WO.x_m - X_WO_initial.x_m, view.X_WO.y_m - X_WO_initial.y_m);
+  summary["phases"] = phases_log;
+  summary["not_computed"] = {"curvature_error", "features", "shape_error"};
+
+  TrialSummary result;
+  result.status = status;
+  result.termination_reason = reason;
+  result.seed = config.seed;
+  result.sim_time_s = view.time_s;
+  result.wall_time_s = wall_s;
+  result.steps = tick;
+  result.summary_json = summary.dump(2) + "\n";
+  if (write) write_file_atomically(dir + "/summary.json", result.summary_json);
+  return result;
+}
+
+}  // namespace haptex

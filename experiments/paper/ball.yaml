@@ -1,0 +1,45 @@
+# The paper's exploration of the 4.6 cm plastic ball (Okamura, Turner & Cutkosky 1997, §3–4):
+# the three-phase cycle, clockwise, until the ball has turned at least one full revolution.
+# The planner's model is a featureless sphere of about the ball's diameter (not the truth).
+#
+# Hand (ours; the paper gives no dimensions): the paper's links (45/35/25 mm) and 110° joint
+# ranges, bases 45 mm either side of the palm centre and 20 mm below the palm's top, so the ball
+# resting on the palm (gravity points into the palm) sits in the middle of both workspaces.
+# Left: flat pad; right: round 25 mm pad. μ = 1 on every pair.
+name: paper_ball
+description: Three-phase exploration of the 23 mm ball, clockwise, one revolution.
+seed: 1
+duration_s: 120.0
+world:
+  time_step_s: 0.001
+  substeps: 1
+hand:
+  left:
+    base_W: {x_m: -0.045, y_m: -0.02, theta_deg: 90}
+    joint_min_deg: [-15, -150, -100]
+    joint_max_deg: [95, -40, 10]
+    initial_joint_deg: [43.20082117330186, -90.8513125780594, -57.34950859524242]
+  right:
+    base_W: {x_m: 0.045, y_m: -0.02, theta_deg: 90}
+    joint_min_deg: [-95, 40, -10]
+    joint_max_deg: [15, 150, 100]
+    initial_joint_deg: [-43.20082117330186, 90.8513125780594, 57.34950859524246]
+object:
+  file: ../../objects/ball.yaml
+  X_WO: {x_m: 0.0, y_m: 0.023, theta_deg: 0.0}
+controller:
+  plugin: haptex.controller.explore_impedance
+exploration:
+  enabled: true
+  direction: clockwise
+  planner:
+    plugin: haptex.planner.heuristic
+  object_model: {shape: sphere, radius_m: 0.023}
+  startup_duration_s: 0.25
+  phase_time_limit_s: 8.0
+  start_margin_deg: 10
+  stop_margin_deg: 5
+  stop_after_rotation_deg: 360
+  normal_force_N: 0.3
+output:
+  timeseries_every_ticks: 10

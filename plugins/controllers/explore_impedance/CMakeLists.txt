@@ -1,0 +1,1 @@
+haptex_add_plugin(explore_impedance SOURCES explore_impedance_controller.cc)

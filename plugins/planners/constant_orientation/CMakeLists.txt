@@ -1,0 +1,1 @@
+haptex_add_plugin(constant_orientation_planner SOURCES constant_orientation_planner.cc)

@@ -1,0 +1,1 @@
+haptex_add_plugin(heuristic_planner SOURCES heuristic_planner.cc)

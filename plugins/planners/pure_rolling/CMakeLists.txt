@@ -1,0 +1,1 @@
+haptex_add_plugin(pure_rolling_planner SOURCES pure_rolling_planner.cc)
