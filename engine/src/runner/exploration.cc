@@ -873,7 +873,7 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
                                  {"next", next_margin_stat.json(180.0 / kPi)},
                                  {"hold_min", finite_or_null(rad_to_deg(min_hold_margin))},
                                  {"time_below_stop_s", static_cast<double>(ticks_below_stop) * h},
-                                 {"fraction_below_stop", ticks_measured ? static_cast<double>(ticks_below_stop) / ticks_measured : 0.0}};
+                                 {"fraction_below_stop", ticks_measured ? static_cast<double>(ticks_below_stop) / static_cast<double>(ticks_measured) : 0.0}};
   summary["moving_finger_normal_force_N"] = {{"left", normal_force_moving[0].json()},
                                              {"right", normal_force_moving[1].json()},
                                              {"target", ex.normal_force_N}};
