@@ -1,5 +1,6 @@
 # Engine modules. Each heavy dependency is linked PRIVATE by exactly one module:
-#   Bullet -> world, YAML -> experiment, Ceres -> estimation, assimp -> geometry.
+#   Bullet -> world, YAML -> experiment (and sweep-file parsing in sweep, to fold into experiment),
+#   Ceres -> estimation, assimp -> geometry.
 # Modules list their sources by folder (CONFIGURE_DEPENDS re-globs when files are added).
 
 add_library(haptex_plugin_api INTERFACE)
