@@ -60,3 +60,9 @@ endforeach()
 # Dependency walls: Bullet, Ceres, assimp and YAML each behind one module; std-only public headers.
 add_test(NAME dependency_walls COMMAND ${PROJECT_SOURCE_DIR}/tools/check_includes)
 set_tests_properties(dependency_walls PROPERTIES LABELS "unit")
+
+# Header hygiene: each public header compiles alone with only the standard library (C++17), and
+# the C ABI header is valid C.
+add_test(NAME header_hygiene COMMAND ${PROJECT_SOURCE_DIR}/tools/check_headers)
+set_tests_properties(header_hygiene PROPERTIES LABELS "unit"
+  ENVIRONMENT "CXX=${CMAKE_CXX_COMPILER};CC=${CMAKE_C_COMPILER}")
