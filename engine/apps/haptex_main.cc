@@ -80,6 +80,10 @@ int cmd_validate(const std::string& path, const std::vector<std::string>& sets) 
   const ResolvedParams params = ResolvedParams::resolve(*plugin.descriptor, config.controller);
   for (const auto& [name, text] : params.as_text())
     if (!config.controller.params.count(name)) config.controller.params[name] = RawParam{text, true, {}};
+  for (const PluginChoice& sensor : config.sensors) {  // names and parameters of every sensor too
+    const DiscoveredPlugin& sensor_plugin = registry.require(sensor, HAPTEX_KIND_SENSOR);
+    ResolvedParams::resolve(*sensor_plugin.descriptor, sensor);
+  }
   std::cout << resolved_yaml(config, {{"haptex_version", haptex_version()}});
   std::fprintf(stderr, "haptex validate: %s is valid\n", path.c_str());
   return kExitOk;

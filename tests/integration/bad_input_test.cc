@@ -88,6 +88,15 @@ TEST_F(BadInput, UnknownPluginIsExit4WithSuggestion) {
       << r.output;
 }
 
+TEST_F(BadInput, UnknownSensorPluginIsExit4WithItsKey) {
+  const std::string path =
+      write("x.yaml", "seed: 1\nsensors:\n  - plugin: haptex.sensor.tactile_aray\n");
+  const CommandResult r = validate(path);
+  EXPECT_EQ(r.exit_code, 4) << r.output;
+  EXPECT_NE(r.output.find(path + ":3:13: sensors[0].plugin"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("did you mean 'haptex.sensor.tactile_array'"), std::string::npos) << r.output;
+}
+
 TEST_F(BadInput, PluginNamedByPathIsRejected) {
   const std::string path = write("x.yaml", "seed: 1\ncontroller:\n  plugin: /tmp/evil.so\n");
   const CommandResult r = validate(path);

@@ -87,6 +87,8 @@ struct ExperimentConfig {
   double duration_s = 3.0;          // simulated time; (0, 3600]
   SceneConfig scene;
   PluginChoice controller{"haptex.controller.hold_impedance", {}, {}, "controller"};
+  // Sensor plugins run at the start of every tick (step 1 of the tick order), in list order.
+  std::vector<PluginChoice> sensors;
   OutputConfig output;
   ExplorationConfig exploration;  // optional; disabled by default
 

@@ -161,6 +161,10 @@ std::vector<std::string> keys_of() {
   visit_fields(lister, dummy);
   return lister.names;
 }
+template <>
+std::vector<std::string> keys_of<PluginChoice>() {
+  return {std::begin(kPluginChoiceKeys), std::end(kPluginChoiceKeys)};
+}
 
 // Applies one layer (one YAML document, or the tree of one --set) onto the config.
 class Reader {

@@ -270,6 +270,7 @@ void visit_fields(V& v, ExperimentConfig& s) {
   v("hand", s.scene.hand);
   v("object", s.scene.object);
   v("controller", s.controller);
+  v("sensors", s.sensors);
   v("output", s.output);
   v("exploration", s.exploration);
   v("provenance", Ignored{});

@@ -6,6 +6,7 @@
 #include "objects/objects.h"
 #include "runner/exploration.h"
 #include "runner/output_files.h"
+#include "runner/sensor_set.h"
 #include "world/world.h"
 
 #include <nlohmann/json.hpp>
@@ -149,6 +150,8 @@ TrialSummary run_trial(const ExperimentConfig& config, const PluginRegistry& reg
   Rng trial_rng(config.seed);
   Rng controller_rng = trial_rng.fork(kControllerStream);
   PluginInstance controller = PluginInstance::create(controller_plugin, controller_params);
+  SensorSet sensors(config, registry, trial_rng);
+  if (write) sensors.open_tactile_log(dir);
 
   EventLog events;
   CsvWriter timeseries;
@@ -173,7 +176,12 @@ TrialSummary run_trial(const ExperimentConfig& config, const PluginRegistry& reg
                         "object_contact_force_x_N", "object_contact_force_y_N", "num_contacts"})
     columns.push_back(c);
 
-  const std::string reset_error = controller.reset(world.view());
+  std::string reset_error = controller.reset(world.view());
+  if (reset_error.empty()) reset_error = sensors.reset(world.view());
+  // Step 1 of tick 0: sensors read the initial state.
+  if (reset_error.empty()) reset_error = sensors.sense(world.view());
+  const size_t first_sensor_column = columns.size();
+  for (const std::string& c : sensors.channel_columns()) columns.push_back(c);
   const haptex_channels* channels = controller.channels();
   const int num_channels = channels ? std::clamp<int>(channels->count, 0, HAPTEX_MAX_CHANNELS) : 0;
   for (int i = 0; i < num_channels; ++i)
@@ -234,6 +242,14 @@ TrialSummary run_trial(const ExperimentConfig& config, const PluginRegistry& reg
     if (!report.ok) {
       status = "failed";
       reason = report.reason;
+      break;
+    }
+    // Step 1 of the next tick: sensors read the state this step produced (so the row logged
+    // below holds the state and its measurements together).
+    const std::string sense_error = sensors.sense(view);
+    if (!sense_error.empty()) {
+      status = "failed";
+      reason = sense_error;
       break;
     }
 
@@ -303,6 +319,9 @@ TrialSummary run_trial(const ExperimentConfig& config, const PluginRegistry& reg
       row[k++] = totals.force_on_object_W.x;
       row[k++] = totals.force_on_object_W.y;
       row[k++] = view.num_contacts;
+      k = first_sensor_column;  // sensor channels, then the controller's
+      sensors.channel_values(row.data() + k);
+      k += sensors.channel_columns().size();
       for (int i = 0; i < num_channels; ++i) row[k++] = channels->values[i];
       timeseries.write_row(row.data());
     }
@@ -314,6 +333,7 @@ TrialSummary run_trial(const ExperimentConfig& config, const PluginRegistry& reg
   if (options.print_progress) std::fprintf(stderr, "\n");
 
   timeseries.close();
+  sensors.close();
   events.write(event_json(view, "trial_end", {{"status", status}, {"reason", reason}}));
   events.close();
 

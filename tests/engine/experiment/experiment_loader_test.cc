@@ -57,7 +57,7 @@ TEST(ExperimentErrors, UnknownKeyInFlowMappingAndNoSuggestionWhenNothingIsClose)
 TEST(ExperimentErrors, UnknownTopLevelKey) {
   EXPECT_THAT(problems("seed: 1\nduraton_s: 2\n"),
               ElementsAre("x.yaml:2:1: duraton_s: unknown key (did you mean 'duration_s'?); allowed keys: "
-                          "name, description, seed, duration_s, world, hand, object, controller, "
+                          "name, description, seed, duration_s, world, hand, object, controller, sensors, "
                           "output, exploration, provenance"));
 }
 
@@ -502,6 +502,41 @@ TEST(ExplorationSection, UnknownKeysAndRangesAreLocated) {
                           HasSubstr("exploration.normal_force_N: 0 is out of range; allowed (0, 5] N")));
   EXPECT_THAT(problems("seed: 1\n", {"exploration.planner.colour=red"}),
               ElementsAre(HasSubstr("exploration.planner.colour: unknown key; allowed keys: plugin, params")));
+}
+
+}  // namespace
+}  // namespace haptex
+
+namespace haptex {
+namespace {
+
+TEST(ExperimentSensors, ListOfPluginChoicesWithLocations) {
+  const ExperimentConfig c = load_experiment_from_string(
+      "seed: 1\nsensors:\n  - plugin: haptex.sensor.tactile_array\n    params: {rows: 4}\n"
+      "  - {plugin: haptex.sensor.fingertip_force}\n",
+      "x.yaml");
+  ASSERT_EQ(c.sensors.size(), 2u);
+  EXPECT_EQ(c.sensors[0].name, "haptex.sensor.tactile_array");
+  EXPECT_EQ(c.sensors[0].key_path, "sensors[0]");
+  EXPECT_EQ(c.sensors[0].params.at("rows").value, "4");
+  EXPECT_EQ(c.sensors[1].name, "haptex.sensor.fingertip_force");
+  EXPECT_EQ(c.sensors[1].location.line, 5);
+  // The resolved config reads back to the same sensors.
+  const ExperimentConfig again = load_experiment_from_string(resolved_yaml(c), "r.yaml");
+  ASSERT_EQ(again.sensors.size(), 2u);
+  EXPECT_EQ(again.sensors[0].params.at("rows").value, "4");
+  EXPECT_EQ(again.sensors[1].name, "haptex.sensor.fingertip_force");
+}
+
+TEST(ExperimentSensors, UnknownKeyInASensorIsLocated) {
+  try {
+    load_experiment_from_string("seed: 1\nsensors:\n  - plugn: x.y\n", "x.yaml");
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("x.yaml:3:5: sensors[0].plugn: unknown key (did you mean 'plugin'?)"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace
