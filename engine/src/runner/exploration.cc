@@ -8,6 +8,7 @@
 #include "objects/objects.h"
 #include "phase/phase_machine.h"
 #include "runner/output_files.h"
+#include "runner/run_stats.h"
 #include "world/world.h"
 
 #include <haptex/finger_kinematics.hpp>
@@ -130,31 +131,6 @@ Sensed sense(const haptex_world_view& view) {
   return s;
 }
 
-// Running mean/min/max without storage.
-struct Stat {
-  double sum = 0, min = kInf, max = -kInf;
-  long count = 0;
-  void add(double v) {
-    if (!std::isfinite(v)) return;
-    sum += v;
-    min = std::min(min, v);
-    max = std::max(max, v);
-    ++count;
-  }
-  nlohmann::json json(double to_unit = 1.0) const {
-    if (!count) return nullptr;
-    return {{"mean", sum / static_cast<double>(count) * to_unit},
-            {"min", min * to_unit},
-            {"max", max * to_unit}};
-  }
-};
-
-std::string event_json(const haptex_world_view& view, const std::string& event,
-                       const nlohmann::json& details) {
-  nlohmann::json j = {{"t_s", view.time_s}, {"tick", view.tick}, {"event", event}};
-  for (auto it = details.begin(); it != details.end(); ++it) j[it.key()] = it.value();
-  return j.dump();
-}
 
 nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 

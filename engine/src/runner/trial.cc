@@ -6,6 +6,7 @@
 #include "objects/objects.h"
 #include "runner/exploration.h"
 #include "runner/output_files.h"
+#include "runner/run_stats.h"
 #include "runner/sensor_set.h"
 #include "world/world.h"
 
@@ -72,24 +73,6 @@ ContactTotals sum_contacts(const haptex_world_view& view) {
   return totals;
 }
 
-// Running mean/min/max without storage.
-struct Stat {
-  double sum = 0, min = std::numeric_limits<double>::infinity(),
-         max = -std::numeric_limits<double>::infinity();
-  long count = 0;
-  void add(double v) {
-    sum += v;
-    min = std::min(min, v);
-    max = std::max(max, v);
-    ++count;
-  }
-  double mean() const { return count ? sum / static_cast<double>(count) : kNaN; }
-  nlohmann::json json() const {
-    if (!count) return nullptr;
-    return {{"mean", mean()}, {"min", min}, {"max", max}};
-  }
-};
-
 std::string cpu_model() {
   std::ifstream in("/proc/cpuinfo");
   std::string line;
@@ -102,12 +85,6 @@ std::string cpu_model() {
   return "unknown";
 }
 
-std::string event_json(const haptex_world_view& view, const std::string& event,
-                       const nlohmann::json& details) {
-  nlohmann::json j = {{"t_s", view.time_s}, {"tick", view.tick}, {"event", event}};
-  for (auto it = details.begin(); it != details.end(); ++it) j[it.key()] = it.value();
-  return j.dump();
-}
 
 }  // namespace
 
