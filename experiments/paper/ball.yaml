@@ -26,12 +26,18 @@ hand:
     initial_joint_deg: [-43.20082117330186, 90.8513125780594, 57.34950859524246]
 object:
   file: ../../objects/ball.yaml
+  # A solid plastic ball (PMMA, 1.18 g/cm^3): 60 g. The paper gives no mass. Measured: a 30 g
+  # (hollow) ball is lifted off the palm in phase 2 by the sliding finger's drag — its moment about
+  # the holding contact (about mu*N*2R) beats the weight's (about 0.9*R*m*g) — and the run ends
+  # after 3.3 s; 45 g turns 266 deg before it ends; 50 g and more turn the full revolution.
+  mass_kg: 0.06
   X_WO: {x_m: 0.0, y_m: 0.023, theta_deg: 0.0}
 controller:
   plugin: haptex.controller.explore_impedance
 exploration:
   enabled: true
   direction: clockwise
+  phase1_palm_contact: false   # lift the ball a little while turning it (the palm would brake it)
   planner:
     plugin: haptex.planner.heuristic
   object_model: {shape: sphere, radius_m: 0.023}
@@ -41,5 +47,6 @@ exploration:
   stop_margin_deg: 5
   stop_after_rotation_deg: 360
   normal_force_N: 0.3
+  hold_force_N: 0.6            # holder–palm squeeze: keeps the ball on the palm against the mover
 output:
   timeseries_every_ticks: 10

@@ -123,8 +123,8 @@ inline void plan_phase1(const haptex_planner_input& in, double rate_rad_s, hapte
       const haptex_finger_state& finger = in.view->fingers[f];
       const haptex_pose2 T = rolling_tip_pose(finger, kin::tip_pose_W(finger), c, R, sign * a);
       const IkSolution ik = solve_tip_pose(finger, T);
-      // (the pads' extent is not planned for: a contact at a pad's edge is a measured event)
-      ok = ik.ok && ik.margin_rad >= kPlanMinMargin_rad;
+      // the contact rolls along the pad: keep it inside the pad (the model centre stays put)
+      ok = ik.ok && ik.margin_rad >= kPlanMinMargin_rad && std::abs(pad_fraction(finger, T, c, R)) <= 0.8;
     }
     if (!ok) break;
     best = a;
@@ -154,8 +154,9 @@ inline void plan_moving(const haptex_planner_input& in, double speed_m_s,
     if (!ik.ok || ik.margin_rad < kPlanMinMargin_rad || std::abs(pad_fraction(finger, T, c, R)) > 0.9) break;
     best = a;
   }
-  // at least a small step toward the goal: the measured workspace limit ends the phase
-  if (best == a0) best = a0 + (a1 > a0 ? 1.0 : -1.0) * (kPlanPi / 90.0);
+  // at least a small step toward the goal: the measured workspace limit ends the phase (a goal
+  // at the start angle still moves the tip: it re-centres the pad on the contact)
+  if (best == a0 && a1 != a0) best = a0 + (a1 > a0 ? 1.0 : -1.0) * (kPlanPi / 90.0);
   out.final_contact_angle_O_rad = best;
   out.tip_theta_start_W_rad = kin::tip_pose_W(finger).theta_rad;
   const double sf = a1 != a0 ? (best - a0) / (a1 - a0) : 1.0;

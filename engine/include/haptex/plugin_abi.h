@@ -26,7 +26,7 @@
 extern "C" {
 #endif
 
-#define HAPTEX_PLUGIN_ABI_VERSION 2u
+#define HAPTEX_PLUGIN_ABI_VERSION 3u
 #define HAPTEX_PLUGIN_ENTRY_SYMBOL "haptex_plugin_entry"
 
 #define HAPTEX_NUM_FINGERS 2
@@ -216,10 +216,18 @@ typedef struct haptex_task {
   haptex_vec2 n_C_W_target; /* outward unit normal of the model surface at p_WC_target */
   double contact_angle_O_rad; /* the same target as an angle on the model, in the object frame */
   double tip_theta_W_target_rad;
+  /* A flat pad's target contact sits this far from the pad centre along the pad's y axis (the
+   * runner takes it from the phase-start offset to 0, re-centring the pad on the contact). */
+  double pad_offset_m;
   double normal_force_N;
   /* Phases 2 and 3: how hard the holding finger presses the object (toward the model centre). */
   double hold_force_N;
   haptex_object_estimate object;
+  /* The fingertip contacts as the hand senses them this tick (tactile/force sensing, not the
+   * ground truth): in contact (debounced), contact point on the object, outward object normal. */
+  int32_t tip_in_contact[HAPTEX_NUM_FINGERS];
+  haptex_vec2 p_WC_tip[HAPTEX_NUM_FINGERS];
+  haptex_vec2 n_C_W_tip[HAPTEX_NUM_FINGERS];
 } haptex_task;
 
 /* Controller: world view in, joint torques out. `task` is NULL in plain trials (holding), and

@@ -71,6 +71,9 @@ struct ExplorationConfig {
   bool phase1_palm_contact = true;        // phase 1 keeps the object on the palm
   double stop_after_rotation_deg = 360.0; // end the trial once the object turned this far; (0, 36000]
   double max_phase1_rotation_deg = 60.0;  // phase 1 plans at most this much rotation; (0, 180]
+  double return_overshoot_deg = 15.0;     // phases 2/3: the moving contact goes back to where
+                                          // the first grasp had it, and this far beyond (against
+                                          // the rotation); [0, 90]
   double contact_travel_deg = 40.0;       // phases 2/3: how far the moving contact goes around
                                           // the model; (0, 180]
   double normal_force_N = 0.3;            // moving finger's normal force; (0, 5]

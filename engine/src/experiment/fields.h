@@ -248,6 +248,7 @@ void visit_fields(V& v, ExplorationConfig& s) {
   v("phase1_palm_contact", s.phase1_palm_contact);
   v("stop_after_rotation_deg", s.stop_after_rotation_deg);
   v("max_phase1_rotation_deg", s.max_phase1_rotation_deg);
+  v("return_overshoot_deg", s.return_overshoot_deg);
   v("contact_travel_deg", s.contact_travel_deg);
   v("normal_force_N", s.normal_force_N);
   v("hold_force_N", s.hold_force_N);

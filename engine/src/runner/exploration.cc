@@ -144,6 +144,16 @@ int task_phase_of(ExplorationPhase p) {
   return HAPTEX_TASK_NONE;
 }
 
+// The sensed fingertip contacts, as the task hands them to the controller.
+void fill_task_contacts(haptex_task& task, const std::array<bool, 2>& in_contact,
+                        const std::array<Vec2, 2>& p_WC, const std::array<Vec2, 2>& n_out) {
+  for (int f = 0; f < 2; ++f) {
+    task.tip_in_contact[f] = in_contact[static_cast<size_t>(f)] ? 1 : 0;
+    task.p_WC_tip[f] = to_c(p_WC[static_cast<size_t>(f)]);
+    task.n_C_W_tip[f] = to_c(n_out[static_cast<size_t>(f)]);
+  }
+}
+
 // Perimeter coverage on the true contour, in 1 mm arc-length bins, per fingertip.
 class Coverage {
  public:
@@ -334,6 +344,20 @@ class Explorer {
 
   // ---- workspace: joint margins, and the pad's own extent (a contact at the pad's edge)
   double joint_margin(int f) const { return kin::workspace_margin_rad(view_.fingers[f]); }
+  // Where the contact sits on finger f's pad, as a fraction of the half width (0 at the centre).
+  double pad_position(int f) const {
+    const haptex_finger_state& finger = view_.fingers[f];
+    const haptex_pose2 X_WT = kin::tip_pose_W(finger);
+    const Vec2 y_T{-std::sin(X_WT.theta_rad), std::cos(X_WT.theta_rad)};
+    if (finger.tip_shape == HAPTEX_TIP_ROUND && finger.tip_radius_m > 0) {
+      const Vec2 a = to_vec(kin::tip_arc_centre_W(finger));
+      const Vec2 d = sub(p_WC_[f], a);
+      const double along = std::asin(std::clamp(dot(d, y_T) / finger.tip_radius_m, -1.0, 1.0));
+      const double edge = std::asin(std::min(1.0, finger.tip_half_width_m / finger.tip_radius_m));
+      return along / edge;
+    }
+    return dot(sub(p_WC_[f], Vec2{X_WT.x_m, X_WT.y_m}), y_T) / finger.tip_half_width_m;
+  }
   bool contact_at_pad_edge(int f) const {
     if (!in_contact_[f]) return false;
     const haptex_finger_state& finger = view_.fingers[f];
@@ -476,13 +500,17 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
   haptex_planner_output plan{};
   double phase_start_theta_est = 0.0;
   Vec2 phase_start_centre{};
-  double move_start_angle_O = 0.0, move_duration_s = 0.0;
+  double move_start_angle_O = 0.0, move_duration_s = 0.0, move_pad_offset_m = 0.0;
   std::array<double, 2> margin_at_phase_start{kInf, kInf};
   std::array<double, 2> ws_min_in_phase{kInf, kInf};
+  std::array<double, 2> pad_at_phase_start{0.0, 0.0};
   uint64_t phase_index = 0;
   bool need_plan = true;
   bool acquired = false;
   Vec2 home_centre{};  // phase 1 brings the object back to where the grasp was made
+  // where the first grasp touched the object (world angles about the model centre): a moving
+  // finger goes back there, and return_overshoot_deg beyond, to regain its workspace
+  std::array<double, 2> home_contact_angle_W{0.0, kPi};
 
   Stat hold_margin_stat, next_margin_stat;
   long ticks_below_stop = 0, ticks_at_limit = 0, ticks_with_link_contacts = 0, ticks_measured = 0;
@@ -521,6 +549,7 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
         task.palm_contact = ex.phase1_palm_contact ? 1 : 0;
         task.ramp_weight = 1.0;
         task.object = x.estimate();
+        fill_task_contacts(task, x.in_contact_, x.p_WC_, x.n_out_);
         task.X_WO_target = task.object.X_WO;
         task.V_WO_target = {0, 0, 0};
         task.internal_force_N = ex.internal_force_N;
@@ -538,6 +567,10 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
       }
       events.write(event_json(view, "grasp_acquired", {{"left", x.in_contact_[0]}, {"right", x.in_contact_[1]}}));
       home_centre = x.c_;
+      for (int f = 0; f < 2; ++f) {
+        const Vec2 d = sub(x.p_WC_[f], x.c_);
+        home_contact_angle_W[f] = std::atan2(d.y, d.x);
+      }
       phase_start_time = view.time_s;
     }
     // ---- 2. phase machine (measurements of the current phase)
@@ -551,12 +584,17 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
       // margin that shrank during this phase ends the phase.
       const bool approached = margin < margin_at_phase_start[f] - deg_to_rad(0.5);
       m.workspace_margin_rad[f] = approached ? margin : std::max(margin, deg_to_rad(ex.workspace_limit_margin_deg) + 1e-6);
-      if (roles_now.workspace_counts[static_cast<size_t>(f)] && x.contact_at_pad_edge(f) &&
+      // (likewise a contact that starts at a pad's edge and moves away from it)
+      const bool pad_approached = std::abs(x.pad_position(f)) > std::abs(pad_at_phase_start[f]) + 0.05;
+      if (roles_now.workspace_counts[static_cast<size_t>(f)] && x.contact_at_pad_edge(f) && pad_approached &&
           view.time_s - phase_start_time > ex.startup_duration_s)
         pad_edge = true;
     }
     m.moving_finger_at_limit = pad_edge;
-    m.hold_margin_rad = x.grasp_margin(phase_now, true);
+    // During a phase's start-up the measured push still holds the previous phase's forces being
+    // ramped out: the holding grasp is judged with the nominal push until the start-up is over.
+    const bool in_startup = view.time_s - phase_start_time < ex.startup_duration_s;
+    m.hold_margin_rad = x.grasp_margin(phase_now, !in_startup);
     const ExplorationPhase next = PhaseMachine::nominal_next(phase_now, machine.config().direction);
     const ExplorationPhase bypass = PhaseMachine::bypass_target(phase_now, machine.config().direction);
     m.next_grasp_margin_rad = x.grasp_margin(next, false);
@@ -620,6 +658,7 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
       ++phase_index;
       for (int f = 0; f < 2; ++f) {
         margin_at_phase_start[f] = x.joint_margin(f);
+        pad_at_phase_start[f] = x.in_contact_[f] ? x.pad_position(f) : 0.0;
         ws_min_in_phase[f] = margin_at_phase_start[f];
       }
       haptex_planner_input pin{};
@@ -639,11 +678,14 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
       if (out.roles.moving_finger >= 0) {
         const int mf = out.roles.moving_finger;
         pin.start_contact_angle_O_rad = x.contact_angle_O(mf);
-        // the moving finger travels toward the top of the object (away from the palm): there a
-        // contact makes a stable grasp with the palm for the next phase
+        // Phase 1 carried the moving finger's contact along with the rotation; the finger goes
+        // back against the rotation, to where the first grasp touched and return_overshoot_deg
+        // beyond, so that the next phase 1 has its workspace again (at most contact_travel_deg).
         const double world_angle = pin.start_contact_angle_O_rad + x.theta_est_;
-        const double toward_top = wrap_pi(kPi / 2 - world_angle) >= 0 ? 1.0 : -1.0;
-        pin.goal_contact_angle_O_rad = pin.start_contact_angle_O_rad + toward_top * deg_to_rad(ex.contact_travel_deg);
+        const double against = -x.rotation_sign_;
+        const double goal_W = home_contact_angle_W[static_cast<size_t>(mf)] + against * deg_to_rad(ex.return_overshoot_deg);
+        const double travel = std::clamp(against * wrap_pi(goal_W - world_angle), 0.0, deg_to_rad(ex.contact_travel_deg));
+        pin.goal_contact_angle_O_rad = pin.start_contact_angle_O_rad + against * travel;
       }
       plan = haptex_planner_output{};
       plan.region = HAPTEX_PLANNER_NO_REGION;
@@ -655,9 +697,21 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
       }
       phase_start_theta_est = x.theta_est_;
       phase_start_centre = x.c_;
+      // with the palm holding, the object is meant to rest on it (phase 1 may have lifted it)
+      if (out.roles.palm_holds) phase_start_centre.y = std::min(phase_start_centre.y, view.palm_top_y_m + x.R_);
       if (out.roles.moving_finger >= 0) {
         move_start_angle_O = pin.start_contact_angle_O_rad;
-        const double travel_m = std::abs(plan.final_contact_angle_O_rad - move_start_angle_O) * x.R_;
+        const int mf = out.roles.moving_finger;
+        // a flat pad also slides back to centre itself on the contact
+        const haptex_finger_state& finger = view.fingers[mf];
+        move_pad_offset_m = 0.0;
+        if (finger.tip_shape != HAPTEX_TIP_ROUND) {
+          const haptex_pose2 X_WT = kin::tip_pose_W(finger);
+          move_pad_offset_m = dot(sub(x.p_WC_[mf], Vec2{X_WT.x_m, X_WT.y_m}),
+                                  Vec2{-std::sin(X_WT.theta_rad), std::cos(X_WT.theta_rad)});
+        }
+        const double travel_m = std::max(std::abs(plan.final_contact_angle_O_rad - move_start_angle_O) * x.R_,
+                                         std::abs(move_pad_offset_m));
         move_duration_s = plan.contact_speed_m_s > 0 ? travel_m / plan.contact_speed_m_s : 0.0;
       }
       events.write(event_json(view, "phase_start",
@@ -683,6 +737,7 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
     task.ramp_weight = out.ramp_weight;
     task.time_in_phase_s = out.time_in_phase_s;
     task.object = x.estimate();
+    fill_task_contacts(task, x.in_contact_, x.p_WC_, x.n_out_);
     task.internal_force_N = ex.internal_force_N;
     task.hold_force_N = ex.hold_force_N;
     task.normal_force_N = ex.normal_force_N;
@@ -697,10 +752,13 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
     } else {
       const double s = move_duration_s > 0 ? std::clamp(t_move / move_duration_s, 0.0, 1.0) : 1.0;
       const double angle_O = move_start_angle_O + s * (plan.final_contact_angle_O_rad - move_start_angle_O);
-      const Vec2 n = unit_at(angle_O + x.theta_est_);
+      // in the frame the phase was planned in: the object is meant to stay put, and chasing a
+      // drifting estimate would follow the drag of the moving finger
+      const Vec2 n = unit_at(angle_O + phase_start_theta_est);
       task.contact_angle_O_rad = angle_O;
-      task.p_WC_target = to_c(add(x.c_, scale(n, x.R_)));
+      task.p_WC_target = to_c(add(phase_start_centre, scale(n, x.R_)));
       task.n_C_W_target = to_c(n);
+      task.pad_offset_m = (1.0 - s) * move_pad_offset_m;
       task.tip_theta_W_target_rad = plan.tip_theta_start_W_rad + s * (plan.tip_theta_final_W_rad - plan.tip_theta_start_W_rad);
       task.X_WO_target = {phase_start_centre.x, phase_start_centre.y, phase_start_theta_est};
       task.V_WO_target = {0, 0, 0};

@@ -1,11 +1,18 @@
 // haptex.controller.explore_impedance — the exploration cycle's impedance controller.
-// Phase 1: object impedance — both fingertips follow the pure-rolling targets of the planned
-// object rotation (tangentially stiff), squeeze with the internal grasp force along the line to
-// the model centre, and share a centre-keeping force (the translational part of G⁺ for two
-// opposed contacts is an even split). Phases 2 and 3: fingertip impedance — the moving tip
-// follows the target contact point and tip orientation, pressing with the task's normal force;
-// the holding tip stays put pressing with the hold force. The start-up ramp blends the Cartesian
-// wrench latched at the end of the previous phase into the new one. See README.md.
+//
+// Phase 1, object impedance: a spring-damper on the estimated object pose toward the task's
+// target pose (plus the object's weight) gives the object wrench to apply; the grasp matrix of
+// the two sensed contacts turns it into contact forces (its minimum-norm solution), and the
+// internal squeeze along the line between the contacts is raised until both forces sit inside a
+// fraction of the friction cone (exploration_task.hpp distribute_two_contact_wrench). Each
+// fingertip applies its contact force through Jᵀ at the contact point and keeps its orientation
+// (pure rolling, as the phase is planned). Without palm contact the target lifts the object a
+// little off the palm, so the palm's friction does not fight the rotation.
+// Phases 2 and 3, fingertip impedance: the moving tip follows the target contact point and tip
+// orientation (tangentially stiff), pressing with the task's normal force; the holding tip holds
+// its phase-start pose stiffly, pressing with the hold force toward the model centre.
+// The start-up ramp blends the Cartesian wrench latched at the end of the previous phase into the
+// new one, so mode changes do not jolt the sensors. See README.md.
 #include <haptex/exploration_task.hpp>
 #include <haptex/finger_kinematics.hpp>
 #include <haptex/plugin.hpp>
@@ -22,20 +29,31 @@ class ExploreImpedanceController : public haptex::plugin::Controller {
  public:
   explicit ExploreImpedanceController(const haptex::plugin::Params& p)
       : k_t_(p.number("tangential_stiffness_N_m")),
+        k_hold_(p.number("hold_stiffness_N_m")),
         d_(p.number("cartesian_damping_N_s_m")),
         k_r_(p.number("rotational_stiffness_Nm_rad")),
         d_r_(p.number("rotational_damping_Nm_s_rad")),
         d_q_(p.number("joint_damping_Nm_s_rad")),
-        k_c_(p.number("centre_stiffness_N_m")),
+        k_o_(p.number("object_stiffness_N_m")),
+        d_o_(p.number("object_damping_N_s_m")),
+        k_otheta_(p.number("object_rotational_stiffness_Nm_rad")),
+        d_otheta_(p.number("object_rotational_damping_Nm_s_rad")),
+        max_object_torque_Nm_(p.number("max_object_torque_Nm")),
+        lift_m_(p.number("lift_m")),
+        mu_(p.number("assumed_friction")),
+        cone_use_(p.number("friction_cone_use")),
+        max_squeeze_N_(p.number("max_squeeze_N")),
         palm_press_N_(p.number("palm_press_N")),
+        max_hold_spring_N_(p.number("max_hold_spring_force_N")),
         max_tangential_N_(p.number("max_tangential_force_N")),
-        gravity_compensation_(p.boolean("gravity_compensation")),
-        hold_stiffness_scale_(p.number("hold_stiffness_scale")) {
-    channels_.count = 4;
+        gravity_compensation_(p.boolean("gravity_compensation")) {
+    channels_.count = 6;
     channels_.names[0] = "left_press_N";
     channels_.names[1] = "right_press_N";
     channels_.names[2] = "left_target_error_m";
     channels_.names[3] = "right_target_error_m";
+    channels_.names[4] = "squeeze_N";
+    channels_.names[5] = "object_torque_Nm";
   }
 
   void reset(const haptex_world_view& view) override {
@@ -51,14 +69,118 @@ class ExploreImpedanceController : public haptex::plugin::Controller {
         for (int i = 0; i < 3; ++i) latched_[f][i] = last_[f][i];
     }
     const double w_ramp = task ? std::clamp(task->ramp_weight, 0.0, 1.0) : 1.0;
+    double wrench[2][3] = {};
+    if (task && task->phase == HAPTEX_TASK_PHASE1)
+      phase1_wrenches(view, *task, wrench);
+    else
+      fingertip_wrenches(view, task, wrench);
+
+    for (int f = 0; f < HAPTEX_NUM_FINGERS; ++f) {
+      const haptex_finger_state& finger = view.fingers[f];
+      const kin::Jacobian3 J = kin::tip_jacobian_W(finger);
+      double w[3];
+      for (int i = 0; i < 3; ++i) {
+        w[i] = (1.0 - w_ramp) * latched_[f][i] + w_ramp * wrench[f][i];
+        last_[f][i] = w[i];
+      }
+      const kin::JointVector tau = kin::joint_torques_for_wrench_Nm(J, w[0], w[1], w[2]);
+      const kin::JointVector g = gravity_compensation_
+                                     ? kin::gravity_compensation_torques_Nm(finger, view.gravity_W_m_s2)
+                                     : kin::JointVector{};
+      for (int j = 0; j < 3; ++j) out.joint_torque_Nm[f][j] = tau[j] + g[j] - d_q_ * finger.qd_rad_s[j];
+    }
+  }
+
+  const haptex_channels* channels() override { return &channels_; }
+
+ private:
+  // Tip twist (vx, vy, ωz) from the joint rates.
+  static void tip_twist(const haptex_finger_state& finger, double V[3]) {
+    const kin::Jacobian3 J = kin::tip_jacobian_W(finger);
+    for (int r = 0; r < 3; ++r) {
+      V[r] = 0;
+      for (int j = 0; j < 3; ++j) V[r] += J[r][j] * finger.qd_rad_s[j];
+    }
+  }
+
+  // Phase 1: object impedance through the grasp matrix of the two sensed contacts.
+  void phase1_wrenches(const haptex_world_view& view, const haptex_task& task, double wrench[2][3]) {
+    const haptex_object_estimate& o = task.object;
+    const haptex_vec2 c{o.X_WO.x_m, o.X_WO.y_m};
+    haptex_vec2 c_target{task.X_WO_target.x_m, task.X_WO_target.y_m};
+    if (!task.palm_contact) c_target.y += lift_m_;  // off the palm: its friction would brake the turn
+    ex::PlanarWrench w_O;
+    // Before the first phase starts (index 0) the grasp is being made: squeeze only.
+    const bool acquiring = task.phase_index == 0;
+    w_O.f_W_N.x = k_o_ * (c_target.x - c.x) + d_o_ * (task.V_WO_target.vx_m_s - o.V_WO.vx_m_s);
+    w_O.f_W_N.y = k_o_ * (c_target.y - c.y) + d_o_ * (task.V_WO_target.vy_m_s - o.V_WO.vy_m_s);
+    if (acquiring) w_O.f_W_N = {0.0, 0.0};
+    if (o.mass_kg > 0 && !acquiring) {  // carry the object's weight
+      w_O.f_W_N.x -= o.mass_kg * view.gravity_W_m_s2.x;
+      w_O.f_W_N.y -= o.mass_kg * view.gravity_W_m_s2.y;
+    }
+    if (task.palm_contact) w_O.f_W_N.y -= palm_press_N_;  // keep it on the palm
+    // the object's turn since the phase began, from the fingertips' own motion under the rolling
+    // the phase is planned with (exact finger kinematics; no integration of noisy rates)
+    double V_tip[2][3];
+    for (int f = 0; f < 2; ++f) tip_twist(view.fingers[f], V_tip[f]);
+    const ex::RollingTurn turn = ex::rolling_turn_since_latch(view, latch_, task, V_tip);
+    const double dtheta_target = task.X_WO_target.theta_rad - latch_.theta_O0_rad;
+    w_O.tau_Nm = k_otheta_ * (dtheta_target - turn.dtheta_rad) +
+                 d_otheta_ * (task.V_WO_target.omega_rad_s - turn.omega_rad_s);
+    w_O.tau_Nm = acquiring ? 0.0 : std::clamp(w_O.tau_Nm, -max_object_torque_Nm_, max_object_torque_Nm_);
+
+    haptex_vec2 p[2], n_in[2];
+    for (int f = 0; f < 2; ++f) {
+      const haptex_finger_state& finger = view.fingers[f];
+      if (task.tip_in_contact[f]) {
+        p[f] = task.p_WC_tip[f];
+        n_in[f] = {-task.n_C_W_tip[f].x, -task.n_C_W_tip[f].y};
+      } else {  // not touching: aim from where the tip is toward the model centre
+        n_in[f] = ex::inward_direction(finger, c);
+        p[f] = {c.x - o.radius_m * n_in[f].x, c.y - o.radius_m * n_in[f].y};
+      }
+    }
+    const ex::TwoContactForces forces = ex::distribute_two_contact_wrench(
+        c, w_O, p, n_in, task.internal_force_N, cone_use_ * mu_, max_squeeze_N_);
+    channels_.values[4] = forces.squeeze_N;
+    channels_.values[5] = w_O.tau_Nm;
+
+    for (int f = 0; f < 2; ++f) {
+      const haptex_finger_state& finger = view.fingers[f];
+      const haptex_pose2 X_WT = kin::tip_pose_W(finger);
+      double V[3];
+      tip_twist(finger, V);
+      // Friction answers a tangential command at once, the soft pad's normal force only as the
+      // finger closes in: keep the tangential part inside the cone of the normal force measured
+      // now, so a squeeze that is still building up does not make the tip slip.
+      haptex_vec2 f_C = forces.f_W_N[f];
+      {
+        const double nx = n_in[f].x, ny = n_in[f].y, tx = -ny, ty = nx;
+        const double fn = f_C.x * nx + f_C.y * ny;
+        const double ft_max = cone_use_ * mu_ * ex::measured_tip_normal_N(view, f);
+        const double ft = std::clamp(f_C.x * tx + f_C.y * ty, -ft_max, ft_max);
+        f_C = {fn * nx + ft * tx, fn * ny + ft * ty};
+      }
+      // the contact force acts at p, the Jacobian is the tip's: add its moment about the tip point
+      const double m_contact = (p[f].x - X_WT.x_m) * f_C.y - (p[f].y - X_WT.y_m) * f_C.x;
+      // pure rolling as planned: the tip keeps the orientation it had when the phase began
+      const double m_orient = k_r_ * ex::wrap_pi(latch_.X_WT0[f].theta_rad - X_WT.theta_rad) - d_r_ * V[2];
+      wrench[f][0] = f_C.x;
+      wrench[f][1] = f_C.y;
+      wrench[f][2] = m_contact + m_orient;
+      channels_.values[f] = f_C.x * n_in[f].x + f_C.y * n_in[f].y;
+      channels_.values[2 + f] = std::hypot(c_target.x - c.x, c_target.y - c.y);
+    }
+  }
+
+  // Phases 2/3 (and plain holds): the moving tip follows its target, the holding tip holds.
+  void fingertip_wrenches(const haptex_world_view& view, const haptex_task* task, double wrench[2][3]) {
     for (int f = 0; f < HAPTEX_NUM_FINGERS; ++f) {
       const haptex_finger_state& finger = view.fingers[f];
       const haptex_pose2 X_WT = kin::tip_pose_W(finger);
-      const kin::Jacobian3 J = kin::tip_jacobian_W(finger);
-      double V[3] = {0, 0, 0};
-      for (int r = 0; r < 3; ++r)
-        for (int j = 0; j < 3; ++j) V[r] += J[r][j] * finger.qd_rad_s[j];
-
+      double V[3];
+      tip_twist(finger, V);
       ex::TipTarget target;
       if (task) {
         target = ex::tip_target(view, *task, latch_, f);
@@ -69,47 +191,59 @@ class ExploreImpedanceController : public haptex::plugin::Controller {
       }
       const double nx = target.d_in_W.x, ny = target.d_in_W.y;
       const double tx = -ny, ty = nx;
-      const double ex_m = target.X_WT_des.x_m - X_WT.x_m, ey_m = target.X_WT_des.y_m - X_WT.y_m;
-      // tangential stiffness only: the normal direction is force-controlled
-      // a holding tip is stiffer: it must keep the object from rolling under the moving finger
       const bool holding = task && task->phase != HAPTEX_TASK_PHASE1 && task->finger_holds[f];
-      double ft = (holding ? hold_stiffness_scale_ : 1.0) * k_t_ * (ex_m * tx + ey_m * ty);
-      ft = std::clamp(ft, -max_tangential_N_, max_tangential_N_);
-      double fx = target.press_N * nx + ft * tx - d_ * V[0];
-      double fy = target.press_N * ny + ft * ty - d_ * V[1];
-      if (task && task->phase == HAPTEX_TASK_PHASE1) {
-        // keep the object centre where the phase began (each finger half of the correction)
-        fx += 0.5 * k_c_ * (task->X_WO_target.x_m - task->object.X_WO.x_m);
-        fy += 0.5 * k_c_ * (task->X_WO_target.y_m - task->object.X_WO.y_m);
-        if (task->palm_contact) fy -= 0.5 * palm_press_N_;
+      if (holding && task->palm_holds) {
+        // The object comes down onto the palm (phase 1 may have lifted it), over the start-up:
+        // both fingers' targets go down with the model centre's target (the runner puts it at
+        // the resting height): the object translates down without turning
+        const double sink = std::max(0.0, latch_.c0_W.y - task->X_WO_target.y_m) * std::clamp(task->ramp_weight, 0.0, 1.0);
+        target.X_WT_des.y_m -= sink;
       }
-      if (task && task->phase != HAPTEX_TASK_PHASE1 && task->finger_holds[f] && task->palm_holds)
-        fy -= palm_press_N_;  // hold the object down onto the palm
+      const double ex_m = target.X_WT_des.x_m - X_WT.x_m, ey_m = target.X_WT_des.y_m - X_WT.y_m;
+      double fx, fy;
+      if (holding) {
+        // The holding tip presses with the hold force along the holder–palm grasp's internal
+        // force direction: the chord from the holding contact to the palm contact, inside both
+        // friction cones when that grasp is stable, so it presses the object onto the palm
+        // without turning it (toward the model centre when the palm does not hold); its part
+        // across the object's normal balances most of the moving finger's push.
+        double px = nx, py = ny;
+        if (task->palm_holds && task->tip_in_contact[f]) {
+          const double cx = task->object.X_WO.x_m - task->p_WC_tip[f].x;
+          const double cy = view.palm_top_y_m - task->p_WC_tip[f].y;
+          const double d = std::hypot(cx, cy);
+          if (d > 1e-6) {
+            px = cx / d;
+            py = cy / d;
+          }
+        }
+        // Along the surface normal the tip is force-controlled (it follows the object when the
+        // moving finger pushes it about); along the surface tangent it is a stiff spring at its
+        // phase-start pose, taking the moving finger's drag as friction.
+        const double spring = std::clamp(k_hold_ * (ex_m * tx + ey_m * ty), -max_hold_spring_N_, max_hold_spring_N_);
+        fx = target.press_N * px + spring * tx - d_ * V[0];
+        fy = target.press_N * py + spring * ty - d_ * V[1];
+      } else {
+        // tangential stiffness only: the normal direction is force-controlled
+        const double ft = std::clamp(k_t_ * (ex_m * tx + ey_m * ty), -max_tangential_N_, max_tangential_N_);
+        fx = target.press_N * nx + ft * tx - d_ * V[0];
+        fy = target.press_N * ny + ft * ty - d_ * V[1];
+      }
       const double mz = k_r_ * ex::wrap_pi(target.X_WT_des.theta_rad - X_WT.theta_rad) - d_r_ * V[2];
-
-      const double w_new[3] = {fx, fy, mz};
-      double w[3];
-      for (int i = 0; i < 3; ++i) {
-        w[i] = (1.0 - w_ramp) * latched_[f][i] + w_ramp * w_new[i];
-        last_[f][i] = w[i];
-      }
-      const kin::JointVector tau = kin::joint_torques_for_wrench_Nm(J, w[0], w[1], w[2]);
-      const kin::JointVector g = gravity_compensation_
-                                     ? kin::gravity_compensation_torques_Nm(finger, view.gravity_W_m_s2)
-                                     : kin::JointVector{};
-      for (int j = 0; j < 3; ++j)
-        out.joint_torque_Nm[f][j] = tau[j] + g[j] - d_q_ * finger.qd_rad_s[j];
+      wrench[f][0] = fx;
+      wrench[f][1] = fy;
+      wrench[f][2] = mz;
       channels_.values[f] = target.press_N;
       channels_.values[2 + f] = std::hypot(ex_m, ey_m);
     }
+    channels_.values[4] = 0.0;
+    channels_.values[5] = 0.0;
   }
 
-  const haptex_channels* channels() override { return &channels_; }
-
- private:
-  double k_t_, d_, k_r_, d_r_, d_q_, k_c_, palm_press_N_, max_tangential_N_;
+  double k_t_, k_hold_, d_, k_r_, d_r_, d_q_;
+  double k_o_, d_o_, k_otheta_, d_otheta_, max_object_torque_Nm_, lift_m_;
+  double mu_, cone_use_, max_squeeze_N_, palm_press_N_, max_hold_spring_N_, max_tangential_N_;
   bool gravity_compensation_;
-  double hold_stiffness_scale_;
   ex::PhaseLatch latch_{};
   double latched_[2][3] = {};
   double last_[2][3] = {};
@@ -122,24 +256,41 @@ using haptex::plugin::bool_param;
 using haptex::plugin::number_param;
 
 const haptex_param_decl kParams[] = {
-    number_param("tangential_stiffness_N_m", 200.0, 0.0, 1e5, "N/m",
-                 "pulls the tip along the surface toward its target (normal direction is force-controlled)"),
+    number_param("tangential_stiffness_N_m", 300.0, 0.0, 1e5, "N/m",
+                 "phases 2/3: pulls the moving tip along the surface toward its target (the normal "
+                 "direction is force-controlled)"),
+    number_param("hold_stiffness_N_m", 1000.0, 0.0, 1e5, "N/m",
+                 "phases 2/3: keeps the holding tip where the phase found it (tangentially)"),
     number_param("cartesian_damping_N_s_m", 0.5, 0.0, 100.0, "N*s/m", "damping of the tip's linear velocity"),
     number_param("rotational_stiffness_Nm_rad", 0.05, 0.0, 10.0, "N*m/rad", "pulls the tip angle to its target"),
     number_param("rotational_damping_Nm_s_rad", 0.001, 0.0, 1.0, "N*m*s/rad", "damping of the tip's angular velocity"),
     number_param("joint_damping_Nm_s_rad", 0.0005, 0.0, 1.0, "N*m*s/rad", "viscous damping at every joint"),
-    number_param("centre_stiffness_N_m", 200.0, 0.0, 1e4, "N/m",
-                 "phase 1: keeps the model centre at the phase's start position"),
-    number_param("palm_press_N", 0.2, 0.0, 5.0, "N", "extra push of the holding finger(s) toward the palm"),
+    number_param("object_stiffness_N_m", 300.0, 0.0, 1e4, "N/m",
+                 "phase 1: object impedance, pulls the estimated centre to its target"),
+    number_param("object_damping_N_s_m", 1.0, 0.0, 100.0, "N*s/m", "phase 1: damping of the estimated centre velocity"),
+    number_param("object_rotational_stiffness_Nm_rad", 0.08, 0.0, 10.0, "N*m/rad",
+                 "phase 1: object impedance, turns the estimated orientation toward its target"),
+    number_param("object_rotational_damping_Nm_s_rad", 0.002, 0.0, 1.0, "N*m*s/rad",
+                 "phase 1: damping of the estimated object rotation rate"),
+    number_param("max_object_torque_Nm", 0.02, 0.0, 1.0, "N*m", "phase 1: saturation of the object torque"),
+    number_param("lift_m", 0.0015, 0.0, 0.02, "m",
+                 "phase 1 without palm contact: how far the grasp lifts the object off the palm"),
+    number_param("assumed_friction", 1.0, 0.0, 10.0, "", "fingertip friction coefficient the force distribution assumes"),
+    number_param("friction_cone_use", 0.6, 0.05, 1.0, "",
+                 "phase 1: contact forces are kept within this fraction of the friction cone"),
+    number_param("max_squeeze_N", 3.0, 0.0, 20.0, "N", "phase 1: upper bound of the internal grasp force"),
+    number_param("palm_press_N", 0.2, 0.0, 5.0, "N", "phase 1 with palm contact: push of the grasp onto the palm"),
+    number_param("max_hold_spring_force_N", 2.0, 0.0, 20.0, "N",
+                 "phases 2/3: saturation of the holding tip's position spring"),
     number_param("max_tangential_force_N", 0.5, 0.0, 10.0, "N", "saturation of the tangential stiffness force"),
     bool_param("gravity_compensation", true, "compensate the finger's own link weights"),
-    number_param("hold_stiffness_scale", 3.0, 0.0, 100.0, "",
-                 "phases 2/3: the holding tip's tangential stiffness as a multiple of tangential_stiffness_N_m"),
 };
 
 const haptex_plugin_descriptor kExploreImpedance = haptex::plugin::describe<ExploreImpedanceController>(
-    "haptex.controller.explore_impedance", "0.1.0",
-    "exploration cycle: object impedance in phase 1, fingertip impedance in phases 2 and 3", kParams);
+    "haptex.controller.explore_impedance", "0.2.0",
+    "exploration cycle: object impedance through the grasp matrix in phase 1, fingertip impedance in "
+    "phases 2 and 3",
+    kParams);
 
 }  // namespace
 
