@@ -518,6 +518,8 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
   double min_hold_margin = kInf;
   std::array<Stat, 2> normal_force_moving;
   nlohmann::json phases_log = nlohmann::json::array();
+  nlohmann::json bypass_log = nlohmann::json::array();  // transition 4s and whether they recovered
+  int pending_bypass = -1;
   double phase_start_time = 0.0, phase_start_theta_true = X_WO_initial.theta_rad;
   double theta_true_unwrapped = X_WO_initial.theta_rad, last_theta_true = X_WO_initial.theta_rad;
   bool rotation_goal_reached = false;
@@ -641,6 +643,20 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
                            {"region", plan.region},
                            {"min_workspace_margin_deg", {rad_to_deg(ws_min_in_phase[0]), rad_to_deg(ws_min_in_phase[1])}}};
       phases_log.push_back(ph);
+      // Did the cycle recover from a bypass? The phase a bypass led into counts as recovered when
+      // it ends by reaching its goal or its workspace (not by losing the grasp, not terminated).
+      if (pending_bypass >= 0) {
+        const bool recovered = tr.to != ExplorationPhase::terminated &&
+                               (tr.event == PhaseEndEvent::goal_reached || tr.event == PhaseEndEvent::workspace_limit);
+        bypass_log[static_cast<size_t>(pending_bypass)]["recovered"] = recovered;
+        bypass_log[static_cast<size_t>(pending_bypass)]["next_phase_end"] = to_string(tr.event);
+        pending_bypass = -1;
+      }
+      if (tr.is_bypass) {
+        bypass_log.push_back({{"t_s", view.time_s}, {"from", to_string(tr.from)}, {"to", to_string(tr.to)},
+                              {"reason", tr.reason}, {"recovered", tr.to != ExplorationPhase::terminated ? nlohmann::json(nullptr) : nlohmann::json(false)}});
+        if (tr.to != ExplorationPhase::terminated) pending_bypass = static_cast<int>(bypass_log.size()) - 1;
+      }
       need_plan = true;
       phase_start_time = view.time_s;
       phase_start_theta_true = theta_true_unwrapped;
@@ -888,6 +904,16 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
   summary["phase_counts"] = {{"phase1", counts.entries[0]}, {"phase2", counts.entries[1]}, {"phase3", counts.entries[2]}};
   summary["transitions"] = counts.transitions;
   summary["bypass_count"] = counts.bypasses;
+  {
+    int recovered = 0;
+    for (const nlohmann::json& b : bypass_log) recovered += b["recovered"].is_boolean() && b["recovered"].get<bool>() ? 1 : 0;
+    summary["bypasses"] = {{"count", counts.bypasses},
+                           {"recovered", recovered},
+                           {"events", bypass_log},
+                           {"note", "a bypass (transition 4) counts as recovered when the phase it led into ended "
+                                    "by its goal or its workspace, not by losing the grasp or terminating; "
+                                    "null: the trial ended during that phase"}};
+  }
   summary["cycles"] = counts.cycles;
   summary["exploration_terminated"] = machine.terminated();
   summary["grasp_lost_events"] = grasp_lost_events;

@@ -1,0 +1,1 @@
+haptex_add_plugin(joint_pd SOURCES joint_pd_controller.cc)
