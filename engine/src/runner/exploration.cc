@@ -40,7 +40,9 @@ constexpr double kAtLimitTolerance_rad = 0.5 * kPi / 180.0;  // time-at-limit me
 constexpr double kContactLossDebounce_s = 0.03;
 // A phase's goal counts as reached this long after its planned motion has ended (settling).
 constexpr double kGoalSettle_s = 0.15;
-// The cycle starts at the latest this long after the trial start, touching or not.
+// The cycle starts once both fingertips have touched for this long (the squeeze has settled)...
+constexpr double kAcquireSettle_s = 0.05;
+// ... or at the latest this long after the trial start, touching or not.
 constexpr double kAcquireTimeout_s = 0.5;
 // A grasp whose required contact is missing gets this margin (certainly lost, finite for JSON).
 const double kNoGraspMargin_rad = -kPi / 2;
@@ -507,6 +509,7 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
   uint64_t phase_index = 0;
   bool need_plan = true;
   bool acquired = false;
+  double both_touching_s = 0.0;
   Vec2 home_centre{};  // phase 1 brings the object back to where the grasp was made
   // where the first grasp touched the object (world angles about the model centre): a moving
   // finger goes back there, and return_overshoot_deg beyond, to regain its workspace
@@ -539,10 +542,11 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
     const ExplorationPhase phase_now = machine.phase();
     const PhaseRoles roles_now = PhaseMachine::roles(phase_now, ex.phase1_palm_contact);
 
-    // The cycle starts once the initial grasp is made (both fingertips touch; tick 0 sees no
-    // contacts yet) or after kAcquireTimeout_s, whichever is first.
+    // The cycle starts once the initial grasp is made (both fingertips touch and the squeeze has
+    // settled; tick 0 sees no contacts yet) or after kAcquireTimeout_s, whichever is first.
     if (!acquired) {
-      acquired = (x.in_contact_[0] && x.in_contact_[1]) || view.time_s >= kAcquireTimeout_s;
+      both_touching_s = (x.in_contact_[0] && x.in_contact_[1]) ? both_touching_s + h : 0.0;
+      acquired = both_touching_s >= kAcquireSettle_s || view.time_s >= kAcquireTimeout_s;
       if (!acquired) {
         task.phase = HAPTEX_TASK_PHASE1;
         task.phase_index = 0;
@@ -865,7 +869,8 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
       rotation_goal_reached = true;
       events.write(event_json(view, "rotation_goal_reached", {{"object_rotation_deg", rad_to_deg(turned)}}));
     }
-    if (rotation_goal_reached && out.transitioned && out.phase == ExplorationPhase::phase1) {
+    // (still turned that far when the cycle is back in phase 1: phases 2/3 may give a little back)
+    if (rotation_goal_reached && turned >= stop_after_rad && out.transitioned && out.phase == ExplorationPhase::phase1) {
       status = "completed";
       reason = "object turned stop_after_rotation_deg and the cycle returned to phase 1";
       ++tick;
