@@ -40,9 +40,10 @@ haptex_module(estimation DEPS haptex::core Eigen3::Eigen PRIVATE_DEPS Ceres::cer
 haptex_module(runner DEPS haptex::core haptex::objects haptex::world haptex::plugin_host
               haptex::experiment haptex::kinematics haptex::phase haptex::grasp PRIVATE_DEPS nlohmann_json::nlohmann_json)
 haptex_module(sweep DEPS haptex::core haptex::experiment haptex::plugin_host PRIVATE_DEPS nlohmann_json::nlohmann_json ${HAPTEX_YAML_TARGET})
+haptex_module(report DEPS haptex::core haptex::experiment haptex::objects haptex::sweep PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps/haptex_main.cc)
   add_executable(haptex apps/haptex_main.cc apps/sweep_commands.cc)
-  target_link_libraries(haptex PRIVATE haptex::runner haptex::sweep CLI11::CLI11 nlohmann_json::nlohmann_json)
+  target_link_libraries(haptex PRIVATE haptex::runner haptex::sweep haptex::report CLI11::CLI11 nlohmann_json::nlohmann_json)
   haptex_target_defaults(haptex)
 endif()

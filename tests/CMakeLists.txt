@@ -46,6 +46,12 @@ haptex_test_folder(engine/runner LABEL unit LIBS haptex::runner)
 haptex_test_folder(integration LABEL integration LIBS haptex::runner)
 haptex_test_folder(golden LABEL golden LIBS haptex::runner)
 haptex_test_folder(sweep LABEL sweep LIBS haptex::sweep)
+if(TARGET haptex_report AND TARGET haptex AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/report/CMakeLists.txt)
+  add_subdirectory(report)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/perf/CMakeLists.txt)
+  add_subdirectory(perf)
+endif()
 
 # End-to-end suites run the real executable with the real plugins.
 get_property(_plugins GLOBAL PROPERTY HAPTEX_PLUGIN_TARGETS)

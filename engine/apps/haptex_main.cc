@@ -1,10 +1,11 @@
 // haptex: the command-line front end.
-//   haptex run EXP.yaml [--out DIR] [--seed N] [--set key.path=value]...
+//   haptex run EXP.yaml [--out DIR] [--seed N] [--set key.path=value]... [--no-report]
 //   haptex validate EXP.yaml [--set key.path=value]...
 //   haptex plugins
 //   haptex import-mesh FILE [--scale S] [--units m|cm|mm] [--name N] [--out objects/N.yaml]
 //                      [--collision hull|decomposition|file:PATH] [--mass KG]
 //   haptex sweep plan|run|merge|submit ...   (apps/sweep_commands.h)
+//   haptex report DIR [--out FILE] [--metric M] [--x AXIS] [--y AXIS]   (run or sweep directory)
 // Exit codes: 0 ok; 1 the run failed; 2 usage error; 3 invalid experiment or config;
 // 4 missing or unloadable input (file, mesh, plugin); 130 interrupted.
 #include "core/build_info.h"
@@ -12,6 +13,7 @@
 #include "experiment/experiment.h"
 #include "geometry/mesh.h"
 #include "plugin_host/plugin_host.h"
+#include "report/report.h"
 #include "runner/trial.h"
 #include "sweep_commands.h"
 
@@ -51,7 +53,7 @@ std::string default_run_directory(const ExperimentConfig& config) {
 void on_signal(int) { request_interrupt(); }
 
 int cmd_run(const std::string& path, const std::vector<std::string>& sets,
-            std::optional<uint64_t> seed, std::string out_dir) {
+            std::optional<uint64_t> seed, std::string out_dir, bool write_report) {
   ExperimentConfig config = load_experiment(path, sets);
   if (seed) config.seed = *seed;
   const PluginRegistry registry = PluginRegistry::discover(PluginSearchPath::standard());
@@ -68,9 +70,44 @@ int cmd_run(const std::string& path, const std::vector<std::string>& sets,
   std::fprintf(stderr, "haptex run: %s after %.3f s simulated in %.2f s wall (%s)\n",
                summary.status.c_str(), summary.sim_time_s, summary.wall_time_s,
                summary.termination_reason.c_str());
+  // the run is on disk already: a report that cannot be written is only a warning
+  if (write_report) {
+    try {
+      const report::ReportResult r = report::write_run_report(out_dir);
+      for (const std::string& w : r.warnings) std::fprintf(stderr, "haptex run: report: %s\n", w.c_str());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "haptex run: warning: report.html not written: %s\n", e.what());
+    }
+  }
   std::printf("%s\n", out_dir.c_str());
   if (summary.status == "interrupted") return kExitInterrupted;
   return summary.status == "failed" ? kExitRunsFailed : kExitOk;
+}
+
+struct ReportOptions {
+  std::string dir, out, metric, x_axis, y_axis;
+};
+
+// (Re)builds report.html of a run directory or sweep.html of a sweep directory.
+int cmd_report(const ReportOptions& o) {
+  if (report::detect_directory(o.dir) == report::DirectoryKind::sweep) {
+    report::SweepReportOptions options;
+    options.out_path = o.out;
+    options.metric = o.metric;
+    options.x_axis = o.x_axis;
+    options.y_axis = o.y_axis;
+    const report::ReportResult r = report::write_sweep_report(o.dir, options);
+    std::printf("%s\n", r.path.c_str());
+    return kExitOk;
+  }
+  if (!o.metric.empty() || !o.x_axis.empty() || !o.y_axis.empty())
+    throw UsageError("report: --metric, --x and --y are for sweep directories; " + o.dir + " is a run directory");
+  report::RunReportOptions options;
+  options.out_path = o.out;
+  const report::ReportResult r = report::write_run_report(o.dir, options);
+  for (const std::string& w : r.warnings) std::fprintf(stderr, "haptex report: %s\n", w.c_str());
+  std::printf("%s\n", r.path.c_str());
+  return kExitOk;
 }
 
 int cmd_validate(const std::string& path, const std::vector<std::string>& sets) {
@@ -255,6 +292,8 @@ int main(int argc, char** argv) {
   run->add_option("--out", out_dir, "run directory (default runs/<name>-<time>-s<seed>)");
   run->add_option("--seed", seed, "override the experiment's seed");
   run->add_option("--set", sets, "override a key: --set key.path=value (repeatable)");
+  bool no_report = false;
+  run->add_flag("--no-report", no_report, "do not write report.html into the run directory");
 
   CLI::App* validate = app.add_subcommand("validate", "check an experiment and print the fully resolved config");
   validate->add_option("experiment", experiment_path, "experiment file (YAML)")->required();
@@ -271,6 +310,13 @@ int main(int argc, char** argv) {
   import_mesh->add_option("--collision", mesh_options.collision, "hull, decomposition or file:<convex pieces OBJ>");
   import_mesh->add_option("--mass", mesh_options.mass_kg, "mass in kg (default volume x 1000 kg/m^3)");
   import_mesh->add_option("--friction", mesh_options.friction, "friction_static and friction_kinetic (default 1)");
+  ReportOptions report_options;
+  CLI::App* report_cmd = app.add_subcommand("report", "(re)build report.html of a run directory or sweep.html of a sweep directory");
+  report_cmd->add_option("dir", report_options.dir, "run directory or sweep directory")->required();
+  report_cmd->add_option("--out", report_options.out, "file to write (default DIR/report.html or DIR/sweep.html)");
+  report_cmd->add_option("--metric", report_options.metric, "sweeps: the metric the heatmap shows first");
+  report_cmd->add_option("--x", report_options.x_axis, "sweeps: the heatmap's x axis (a key or an axis index)");
+  report_cmd->add_option("--y", report_options.y_axis, "sweeps: the heatmap's y axis (a key or an axis index)");
   const haptex::SweepCommands sweep(app);
 
   try {
@@ -281,7 +327,8 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (run->parsed()) return cmd_run(experiment_path, sets, seed, out_dir);
+    if (run->parsed()) return cmd_run(experiment_path, sets, seed, out_dir, !no_report);
+    if (report_cmd->parsed()) return cmd_report(report_options);
     if (validate->parsed()) return cmd_validate(experiment_path, sets);
     if (sweep.parsed()) return sweep.run();
     if (import_mesh->parsed()) return cmd_import_mesh(mesh_options);

@@ -9,6 +9,7 @@
 #include "sweep/shard.h"
 #include "sweep/slurm.h"
 #include "sweep/text.h"
+#include "report/report.h"
 
 #include <CLI/CLI.hpp>
 
@@ -195,6 +196,11 @@ int SweepCommands::State::do_merge() const {
   }
   std::printf("merged %zu points (%zu ok, %zu failed): %s\n", r.points, r.ok, r.failed,
               SweepDir{dir}.summary_csv().c_str());
+  try {  // summary.csv is the result; its HTML view failing is only a warning
+    report::write_sweep_report(dir);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sweep merge: warning: sweep.html not written: %s\n", e.what());
+  }
   return r.exit_code();
 }
 

@@ -13,3 +13,14 @@ target_link_libraries(bench_sensors PRIVATE haptex::plugin_api haptex::objects b
 target_compile_definitions(bench_sensors PRIVATE HAPTEX_PLUGIN_DIR="${HAPTEX_PLUGIN_OUTPUT_DIR}")
 add_dependencies(bench_sensors tactile_array fingertip_force)
 haptex_target_defaults(bench_sensors)
+
+# The paper's scenes against the raw physics limit, with the ratios printed at the end (issue 7;
+# run it through tools/bench). Needs the haptex executable (peak memory of a child run) and the
+# plugins the experiments name.
+add_executable(bench_trial trial_bench.cc)
+target_link_libraries(bench_trial PRIVATE haptex::runner haptex::estimation benchmark::benchmark)
+target_compile_definitions(bench_trial PRIVATE HAPTEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                               HAPTEX_BINARY_DIR="${PROJECT_BINARY_DIR}")
+get_property(_bench_plugins GLOBAL PROPERTY HAPTEX_PLUGIN_TARGETS)
+add_dependencies(bench_trial haptex ${_bench_plugins})
+haptex_target_defaults(bench_trial)

@@ -18,6 +18,16 @@
 //   /2 2.0 µs, /4 3.6 µs, /8 10 µs; BM_TactileImageRidge/3 4.1 µs;
 //   BM_TactilePluginStep 5.4 µs (two arrays); BM_FingertipForcePluginStep 0.18 µs.
 // valgrind instruction counts per image (load independent): /3 31 k, /4 43 k, /2 22 k.
+// After the render/measure/estimate changes of the "Sensing" issue (padded two-lane render rows,
+// the 64 draws taken before the arithmetic, branch-free compression sums, lazily computed pad
+// rays, one-pass estimates; images bit-identical): the same image in one process alternating
+// batches with the previous header, load ≈ 4–6 on the 2-core VM: ball 0.91–0.95×, ridge
+// 0.92–0.93×, noise-free 0.93–0.96× of the previous time (e.g. 5.56 -> 5.05 µs at that load;
+// 2.6–2.7 µs unloaded for /3). The 64 host normal() draws (~0.65–1.0 µs alone, ~1.5 µs inside
+// the image at load) and ~118 dependent signed-distance calls of the ~44 ray marches dominate;
+// ≤ 1.7 µs per array needs a cheaper normal generator in the host (core/rng) or fewer rays.
+// (valgrind counts memset's rep-stosb per byte: the instruction count went up by ~1 k while the
+// time went down.)
 #include <benchmark/benchmark.h>
 #include <dlfcn.h>
 

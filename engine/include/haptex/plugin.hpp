@@ -98,6 +98,9 @@ using Controller = PluginBase<HAPTEX_KIND_CONTROLLER, haptex_controller_input, h
 using Sensor = PluginBase<HAPTEX_KIND_SENSOR, haptex_sensor_input, haptex_sensor_output>;
 // Planner: object model and measured contacts in, the phase's plan out (once per phase).
 using Planner = PluginBase<HAPTEX_KIND_PLANNER, haptex_planner_input, haptex_planner_output>;
+// Estimator: the object model's contact samples in, curvature, features and friction out (at
+// phase ends and at the end of the trial, not every tick).
+using Estimator = PluginBase<HAPTEX_KIND_ESTIMATOR, haptex_estimator_input, haptex_estimator_output>;
 
 namespace detail {
 

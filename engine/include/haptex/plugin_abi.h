@@ -26,7 +26,7 @@
 extern "C" {
 #endif
 
-#define HAPTEX_PLUGIN_ABI_VERSION 3u
+#define HAPTEX_PLUGIN_ABI_VERSION 4u
 #define HAPTEX_PLUGIN_ENTRY_SYMBOL "haptex_plugin_entry"
 
 #define HAPTEX_NUM_FINGERS 2
@@ -327,6 +327,143 @@ typedef struct haptex_channels {
   double values[HAPTEX_MAX_CHANNELS];
 } haptex_channels;
 
+/* ---------------------------------------------------------------- estimators */
+
+/* An estimator turns the contact samples the host's object model keeps into what the robot
+ * learns about the object: curvature along the surface, features, friction. It is called at the
+ * end of every phase (HAPTEX_ESTIMATE_UPDATE, for the planner) and once at the end of the trial
+ * (HAPTEX_ESTIMATE_FINAL, for object_model.json), never every tick.
+ *
+ * Every position and direction is in the ESTIMATED object frame O: the hand's own estimate of
+ * the object pose, from its sensing, never the ground truth.
+ *
+ * Segments. Samples with the same `segment` (>= 0) were taken by one moving finger while the
+ * object was held still (phases 2 and 3 after their start-up), so they share one object pose
+ * exactly: a fit within one segment does not depend on the pose estimate, which drifts. Samples
+ * taken while the object turned (phase 1) carry segment -1; their place in O is only as good as
+ * the pose estimate. */
+#define HAPTEX_SAMPLE_MOVING 1u   /* the finger was exploring (rolling/sliding over the object) */
+#define HAPTEX_SAMPLE_HOLDING 2u  /* the finger was part of the holding grasp */
+#define HAPTEX_SAMPLE_STILL 4u    /* the object was held still (then segment >= 0) */
+#define HAPTEX_SAMPLE_SLIDING 8u  /* the finger's material point slid over the object at C */
+#define HAPTEX_SAMPLE_TACTILE 16u /* the contact point came from a tactile array; tactile_* set */
+
+typedef struct haptex_estimator_sample {
+  double time_s;
+  int32_t finger;  /* haptex_finger_id */
+  int32_t phase;   /* haptex_task_phase */
+  int32_t segment; /* >= 0: a still segment (see above); -1: none */
+  uint32_t flags;  /* HAPTEX_SAMPLE_* */
+  double arc_length_m;       /* s along the host's reconstructed contour (CCW, from where the +x
+                                ray of O leaves it), as far as it is known; NaN when not */
+  haptex_vec2 p_OC;          /* measured contact point */
+  haptex_vec2 n_C_O;         /* measured outward object normal (unit) */
+  haptex_pose2 X_OT;         /* the fingertip frame T (pad centre, x along the distal link) */
+  double tip_curvature_1_m;  /* κ_f: 1/r_f for a round pad, 0 for a flat one */
+  double contact_on_tip_m;   /* σ_f: the contact's place on the pad, arc length from the pad
+                                centre along the pad's y axis (what a tactile array measures) */
+  double normal_force_N;     /* >= 0: the finger pressing on the object */
+  double tangential_force_N; /* on the object, along t = (-n.y, n.x), the contour's CCW tangent */
+  double slip_speed_m_s;     /* the finger's material point at C relative to the object, along t;
+                                NaN when not known (the object turning) */
+  double tactile_peak_fraction; /* sharpness: peak element / image sum; NaN without tactile */
+  double tactile_spread_m;      /* RMS width of the image along the pad; NaN without tactile */
+  int32_t tactile_peaks;        /* separated maxima along the pad (2: two blobs); 0 without */
+  int32_t reserved;
+  double contact_spread_m;   /* largest distance between the pad's simultaneous contact points
+                                (a pad bridging a concave place touches at two points) */
+  double force_transient_N;  /* largest tick-to-tick change of the tangential force since the
+                                previous sample of this finger (slips, edges); NaN: unknown */
+  double position_sigma_m;   /* the host's noise model of this sample's p_OC (1σ) ... */
+  double normal_sigma_rad;   /* ... and of its normal's angle (1σ); they depend on the sensing
+                                (tactile or contact point, flat or round pad) */
+} haptex_estimator_sample;
+
+typedef enum haptex_estimate_request {
+  HAPTEX_ESTIMATE_UPDATE = 0, /* a running update at a phase end (for the planner) */
+  HAPTEX_ESTIMATE_FINAL = 1   /* the end of the trial: the object model that is written */
+} haptex_estimate_request;
+
+typedef struct haptex_estimator_input {
+  uint32_t struct_size; /* sizeof(haptex_estimator_input) as the host compiled it */
+  int32_t request;      /* haptex_estimate_request */
+  const haptex_estimator_sample* samples; /* every sample so far, in time order */
+  uint32_t num_samples;
+  uint32_t reserved;
+  double contour_perimeter_m; /* of the host's reconstructed contour; NaN when not closed */
+  double position_sigma_m;    /* the host's default noise model (each sample carries its own) */
+  double normal_sigma_rad;
+  double initial_radius_m;    /* the planner's initial model: a circle of this radius */
+  haptex_rng rng;
+} haptex_estimator_input;
+
+#define HAPTEX_MAX_CURVATURE_SAMPLES 2048
+#define HAPTEX_MAX_FEATURES 64
+
+typedef struct haptex_curvature_sample {
+  double arc_length_m;  /* s along the host's contour */
+  haptex_vec2 p_O;      /* the place on the object */
+  double curvature_1_m; /* κ (> 0 convex) */
+  double sigma_1_m;     /* its standard uncertainty */
+  int32_t segment;      /* the still segment it came from; -1 if pooled */
+  int32_t finger;
+} haptex_curvature_sample;
+
+typedef enum haptex_feature_convexity {
+  HAPTEX_FEATURE_CONVEX = 1, /* κ above the surrounding surface by more than c / r_f */
+  HAPTEX_FEATURE_CONCAVE = 2 /* κ below the surrounding surface by more than c / r_f */
+} haptex_feature_convexity;
+
+typedef enum haptex_feature_kind {
+  HAPTEX_FEATURE_BUMP = 1,   /* a convex excursion without concave roots */
+  HAPTEX_FEATURE_RIDGE = 2,  /* a convex feature with concave roots either side */
+  HAPTEX_FEATURE_GROOVE = 3, /* a concave feature with convex edges either side */
+  HAPTEX_FEATURE_CORNER = 4  /* a single sharp turn of the tangent */
+} haptex_feature_kind;
+
+/* Evidence that supports a feature (bits). */
+#define HAPTEX_EVIDENCE_CURVATURE 1u /* the curvature profile crosses the threshold */
+#define HAPTEX_EVIDENCE_TACTILE 2u   /* sharper image, or two blobs, than on the surrounding surface */
+#define HAPTEX_EVIDENCE_DYNAMIC 4u   /* force transient while sliding over it */
+#define HAPTEX_EVIDENCE_KINEMATIC 8u /* the normal turns while the contact point stays (pivot) */
+
+typedef struct haptex_feature {
+  int32_t kind;      /* haptex_feature_kind */
+  int32_t convexity; /* haptex_feature_convexity */
+  uint32_t evidence; /* HAPTEX_EVIDENCE_* */
+  int32_t reserved;
+  double arc_length_m; /* centre of the feature along the host's contour */
+  haptex_vec2 p_O;     /* centre of the feature on the object */
+  double width_m;      /* extent along the contour */
+  double height_m;     /* out of the surrounding surface (> 0 convex, < 0 concave); NaN if not
+                          estimated */
+  double turning_rad;  /* the largest turn of the tangent inside it, surrounding surface removed */
+  double score;        /* detector-specific strength, >= 1 at its threshold */
+} haptex_feature;
+
+typedef struct haptex_estimator_output {
+  int32_t usable;          /* 1: the curvature estimate below may replace the initial model */
+  int32_t num_curvature;   /* entries of `curvature` written (0..HAPTEX_MAX_CURVATURE_SAMPLES) */
+  int32_t num_features;    /* entries of `features` written (0..HAPTEX_MAX_FEATURES) */
+  int32_t friction_usable; /* 1: mu_k is usable */
+  /* The object seen as one circle (what the planners' model is): the mean curvature of the
+   * surface away from features, its uncertainty, and the SCIENCE §2.4 statistical limit for the
+   * samples, noise and arc actually used. */
+  double curvature_1_m;
+  double curvature_sigma_1_m;
+  double curvature_predicted_sigma_1_m;
+  double radius_m; /* 1/curvature_1_m */
+  double radius_sigma_m;
+  double arc_length_used_m; /* arc explored by the samples behind curvature_1_m */
+  int32_t samples_used;
+  int32_t friction_samples; /* sliding samples behind mu_k */
+  double mu_k;              /* kinetic friction: tangential / normal force while sliding */
+  double mu_k_sigma;
+  haptex_curvature_sample curvature[HAPTEX_MAX_CURVATURE_SAMPLES]; /* in order of arc length */
+  haptex_feature features[HAPTEX_MAX_FEATURES];                    /* in order of arc length */
+  char message[HAPTEX_ERROR_MESSAGE_SIZE]; /* one line: what was estimated, or why not usable */
+} haptex_estimator_output;
+
 /* ---------------------------------------------------------------- parameters */
 
 typedef enum haptex_param_type {
@@ -396,7 +533,9 @@ typedef struct haptex_plugin_descriptor {
   /* One tick. `input` and `output` depend on the kind: a controller gets
    * (const haptex_controller_input*, haptex_commands*); a sensor gets
    * (const haptex_sensor_input*, haptex_sensor_output*); a planner gets
-   * (const haptex_planner_input*, haptex_planner_output*). Returns HAPTEX_OK or HAPTEX_ERROR. */
+   * (const haptex_planner_input*, haptex_planner_output*); an estimator gets
+   * (const haptex_estimator_input*, haptex_estimator_output*), called at phase ends and at the
+   * end of the trial rather than every tick. Returns HAPTEX_OK or HAPTEX_ERROR. */
   int32_t (*step)(void* instance, const void* input, void* output, haptex_error* error);
   /* Optional (may be NULL): the named scalar channels the instance publishes. */
   const haptex_channels* (*channels)(void* instance);

@@ -26,7 +26,7 @@
 //     pitch centred on each element (sub-cells partly inside count by their overlap).
 //     Steps 3 and 4 are one linear map from the sub-grid to the elements; it is tabulated once at
 //     construction (per sub-cell phase and element offset), so rendering costs one multiply-add
-//     per (loaded sub-cell, element within reach).
+//     per (loaded sub-cell, element within reach), two lanes at a time (rows padded to even).
 //  5. Measurement: gain, Gaussian noise σ_n (from a caller-supplied standard-normal source, i.e.
 //     the trial's haptex_rng), saturation at ±saturation_Pa and quantisation to `bits` over that
 //     range, rounding to the nearest code (ties to even). This is a tared, offset-subtracted
@@ -44,6 +44,11 @@
 //
 // Allocation: the constructor sizes every buffer; solve/render/measure/estimates allocate
 // nothing. Not thread-safe per instance (one model per fingertip).
+//
+// Cost (tests/benchmarks/sensors_bench.cc): an 8×8 image of a ball contact is ~44 ray marches of
+// ~2.7 signed-distance calls each, the Winkler search and solve, the render and 64 noise draws;
+// the ray marches (dependent chains through the caller's distance function) and the draws
+// dominate.
 #ifndef HAPTEX_TACTILE_MODEL_HPP
 #define HAPTEX_TACTILE_MODEL_HPP
 
@@ -51,6 +56,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -303,7 +309,8 @@ inline Pose2d relative_pose(const Pose2d& X_WO, const Pose2d& X_WT) {
 //    along z); u is the arc length from the pad centre, the point at angle φ = u/R is
 //    (−R + R cos φ, R sin φ, v) and the normal is (cos φ, sin φ, 0).
 // Columns beyond the pad's half width (for a round pad: arc length R·asin(half_width/R)) or rows
-// beyond the half depth are off the pad. Sized once; set_pose() costs a few flops per column.
+// beyond the half depth are off the pad. Sized once; set_pose() only stores the pose, and a
+// column's ray is computed (a few flops) the first time one of its gaps is asked for.
 class PadRays {
  public:
   PadRays() = default;
@@ -311,7 +318,7 @@ class PadRays {
   PadRays(const std::vector<double>& grid_u_m, const std::vector<double>& grid_v_m)
       : u_(grid_u_m), v_(grid_v_m), tx_(u_.size()), ty_(u_.size()), tnx_(u_.size()),
         tny_(u_.size()), px_(u_.size()), py_(u_.size()), nx_(u_.size()), ny_(u_.size()),
-        on_pad_(u_.size()) {}
+        column_epoch_(u_.size(), 0u), on_pad_(u_.size()) {}
 
   // Pad shape. Recomputes the per-column points in T only when the shape changed.
   void set_shape(bool round, double radius_m, double half_width_m, double half_depth_m) {
@@ -323,6 +330,7 @@ class PadRays {
     half_width_m_ = half_width_m;
     half_depth_m_ = half_depth_m;
     shaped_ = true;
+    std::fill(column_epoch_.begin(), column_epoch_.end(), 0u);  // the rays depend on the shape
     const double u_max = round ? radius_m * std::asin(std::min(1.0, half_width_m / radius_m)) : half_width_m;
     for (size_t i = 0; i < u_.size(); ++i) {
       on_pad_[i] = std::abs(u_[i]) <= u_max ? 1 : 0;
@@ -341,14 +349,15 @@ class PadRays {
     }
   }
 
-  // Pose of the tip frame in the object frame, X_OT.
+  // Pose of the tip frame in the object frame, X_OT. A column's ray is computed when a gap of it
+  // is first asked for (a contact touches a few of the columns).
   void set_pose(const Pose2d& X_OT) {
-    const double c = std::cos(X_OT.theta_rad), s = std::sin(X_OT.theta_rad);
-    for (size_t i = 0; i < u_.size(); ++i) {
-      px_[i] = X_OT.x_m + c * tx_[i] - s * ty_[i];
-      py_[i] = X_OT.y_m + s * tx_[i] + c * ty_[i];
-      nx_[i] = c * tnx_[i] - s * tny_[i];
-      ny_[i] = s * tnx_[i] + c * tny_[i];
+    pose_ = X_OT;
+    cos_ = std::cos(X_OT.theta_rad);
+    sin_ = std::sin(X_OT.theta_rad);
+    if (++epoch_ == 0) {  // (wrapped: forget every column)
+      std::fill(column_epoch_.begin(), column_epoch_.end(), 0u);
+      epoch_ = 1;
     }
   }
 
@@ -359,6 +368,14 @@ class PadRays {
     const size_t i = static_cast<size_t>(iu);
     const double v = v_[static_cast<size_t>(iv)];
     if (!on_pad_[i] || std::abs(v) > half_depth_m_) return kInf;
+    if (column_epoch_[i] != epoch_) {
+      const double c = cos_, s = sin_;
+      px_[i] = pose_.x_m + c * tx_[i] - s * ty_[i];
+      py_[i] = pose_.y_m + s * tx_[i] + c * ty_[i];
+      nx_[i] = c * tnx_[i] - s * tny_[i];
+      ny_[i] = s * tnx_[i] + c * tny_[i];
+      column_epoch_[i] = epoch_;
+    }
     return ray_gap_m(sdf, px_[i], py_[i], v, nx_[i], ny_[i], max_gap_m, cutoff_m);
   }
 
@@ -371,7 +388,12 @@ class PadRays {
  private:
   std::vector<double> u_, v_;
   std::vector<double> tx_, ty_, tnx_, tny_;  // per column, in T
-  std::vector<double> px_, py_, nx_, ny_;    // per column, in O
+  // per column, in O, for the pose of epoch column_epoch_[i] (filled on demand by gap_m)
+  mutable std::vector<double> px_, py_, nx_, ny_;
+  mutable std::vector<uint32_t> column_epoch_;
+  Pose2d pose_{};
+  double cos_ = 1.0, sin_ = 0.0;
+  uint32_t epoch_ = 1;  // 0 marks a column never computed
   std::vector<uint8_t> on_pad_;
   bool round_ = false;
   bool shaped_ = false;
@@ -482,7 +504,9 @@ class ArrayModel {
     // padded accumulator of render(): margin cells belong to elements up to ceil(margin / n)
     // outside the array, and each reaches ke elements further
     pad_ = (margin_ + n_ - 1) / n_ + ke_;
-    work_.assign(static_cast<size_t>(c_.rows + 2 * pad_) * static_cast<size_t>(c_.cols + 2 * pad_), 0.0);
+    // (+1 column: the table rows are padded to an even width, see build_element_table)
+    work_.assign(static_cast<size_t>(c_.rows + 2 * pad_) * static_cast<size_t>(c_.cols + 2 * pad_ + 1), 0.0);
+    noise_.assign(static_cast<size_t>(elements()), 0.0);
     const size_t cells = static_cast<size_t>(gcols_) * static_cast<size_t>(grows_);
     gap_.assign(cells, kInf);
     state_.assign(cells, 0);
@@ -765,10 +789,10 @@ class ArrayModel {
     // accumulate into an image padded on every side by the reach of the margin's cells (no
     // clipping in the inner loops), then copy its interior out
     const int span = 2 * ke_ + 1;
-    const int wcols = c_.cols + 2 * pad_;
+    const int wcols = c_.cols + 2 * pad_ + 1;
     double* work = work_.data();
-    std::fill(work_.begin(), work_.end(), 0.0);
-    const size_t phase_stride = static_cast<size_t>(span) * static_cast<size_t>(span);
+    std::memset(work, 0, sizeof(double) * work_.size());  // (all-zero bytes are +0.0)
+    const size_t phase_stride = static_cast<size_t>(span) * static_cast<size_t>(row_width_);
     for (int k = 0; k < num_loaded_; ++k) {
       const int idx = loaded_[static_cast<size_t>(k)].index;
       const int iu = idx % gcols_, iv = idx / gcols_;
@@ -778,13 +802,13 @@ class ArrayModel {
       // element (m + d) of table offset d + ke sits at work index m + d + pad
       double* out = work + (coarse_v_[static_cast<size_t>(iv)] - ke_ + pad_) * wcols +
                     (coarse_u_[static_cast<size_t>(iu)] - ke_ + pad_);
-      switch (span) {  // fixed spans unroll and vectorise
-        case 3: accumulate<3>(out, t, f, wcols); break;
-        case 5: accumulate<5>(out, t, f, wcols); break;
-        case 7: accumulate<7>(out, t, f, wcols); break;
-        case 9: accumulate<9>(out, t, f, wcols); break;
+      switch (span) {  // fixed spans, rows padded to even widths: the loops unroll and vectorise
+        case 3: accumulate<3, 4>(out, t, f, wcols); break;
+        case 5: accumulate<5, 6>(out, t, f, wcols); break;
+        case 7: accumulate<7, 8>(out, t, f, wcols); break;
+        case 9: accumulate<9, 10>(out, t, f, wcols); break;
         default:
-          for (int r = 0; r < span; ++r, out += wcols, t += span)
+          for (int r = 0; r < span; ++r, out += wcols, t += row_width_)
             for (int c = 0; c < span; ++c) out[c] += f * t[c];
       }
     }
@@ -798,9 +822,15 @@ class ArrayModel {
   void measure(const double* true_Pa, double* measured_Pa, NormalFn&& normal) const {
     const int ne = elements();
     const double top = c_.saturation_Pa - lsb_;  // largest code of the bipolar converter
+    // the draws first, in element order (the same stream as one draw per element in the loop);
+    // the arithmetic below then has no call in it
+    double* z = noise_.data();
+    if (c_.noise_Pa > 0.0) {
+      for (int i = 0; i < ne; ++i) z[i] = normal();
+    }
     for (int i = 0; i < ne; ++i) {
       double x = c_.gain * true_Pa[i];
-      if (c_.noise_Pa > 0.0) x += c_.noise_Pa * normal();
+      if (c_.noise_Pa > 0.0) x += c_.noise_Pa * z[i];
       x = std::clamp(x, -c_.saturation_Pa, top);
       // round to the nearest code (ties to even) without a libm call: adding and subtracting
       // 1.5·2^52 leaves the integer part in the default rounding mode; |x / lsb| <= 2^29 here
@@ -867,6 +897,47 @@ class ArrayModel {
     return sum * element_area_m2() / c_.gain;
   }
 
+  // centroid() (or peak_fit()), shape() and image_force_N() of one image in two passes over it;
+  // the same values, bit for bit, as the three calls.
+  struct Estimates {
+    Centroid centroid;
+    ImageShape shape;
+    double force_N = kNaN;
+  };
+  Estimates estimate(const double* image_Pa, bool use_peak_fit = false) const {
+    Estimates out;
+    const int ne = elements();
+    double peak = -kInf, sum = 0.0;
+    for (int i = 0; i < ne; ++i) {
+      peak = std::max(peak, image_Pa[i]);
+      sum += image_Pa[i];
+    }
+    out.force_N = sum * element_area_m2() / c_.gain;
+    out.shape.peak_Pa = peak;
+    if (use_peak_fit) out.centroid = peak_fit(image_Pa);
+    if (!(peak > 0.0)) return out;
+    out.shape.peak_fraction = sum > 0.0 ? peak / sum : kNaN;
+    const double floor = c_.threshold_fraction * peak;
+    double sw = 0.0, su = 0.0, sv = 0.0, suu = 0.0, svv = 0.0;
+    for (int r = 0; r < c_.rows; ++r) {
+      for (int c = 0; c < c_.cols; ++c) {
+        const double p = image_Pa[r * c_.cols + c] - floor;
+        if (!(p > 0.0)) continue;
+        const double u = element_u_[static_cast<size_t>(c)], v = element_v_[static_cast<size_t>(r)];
+        sw += p;
+        su += p * u;
+        sv += p * v;
+        suu += p * u * u;
+        svv += p * v * v;
+      }
+    }
+    const double mu = su / sw, mv = sv / sw;
+    out.shape.spread_u_m = std::sqrt(std::max(0.0, suu / sw - mu * mu));
+    out.shape.spread_v_m = std::sqrt(std::max(0.0, svv / sw - mv * mv));
+    if (!use_peak_fit && peak > detection_floor_Pa()) out.centroid = {mu, mv};
+    return out;
+  }
+
   ImageShape shape(const double* image_Pa) const {
     ImageShape out;
     const int ne = elements();
@@ -919,11 +990,29 @@ class ArrayModel {
 
   int index(int iu, int iv) const { return iv * gcols_ + iu; }
 
-  // out[r·stride + c] += f · t[r·S + c] over an S×S block.
-  template <int S>
+  // out[r·stride + c] += f · t[r·W + c] over S rows of W >= S columns (the table's zero padding
+  // adds +0 to a column of the work buffer that is never copied out, so an even W changes no
+  // value; it lets the inner loop run in whole SSE2 pairs).
+  template <int S, int W>
   static void accumulate(double* __restrict out, const double* __restrict t, double f, int stride) {
-    for (int r = 0; r < S; ++r, out += stride, t += S)
-      for (int c = 0; c < S; ++c) out[c] += f * t[c];
+#if defined(__GNUC__)
+    // two lanes per operation (GCC/Clang vector extension; the same IEEE multiply and add per
+    // element as the scalar loop, so the same bits)
+    typedef double pair __attribute__((vector_size(16)));
+    static_assert(W % 2 == 0, "even row width");
+    for (int r = 0; r < S; ++r, out += stride, t += W) {
+      for (int c = 0; c < W; c += 2) {
+        pair o, k;
+        std::memcpy(&o, out + c, sizeof o);
+        std::memcpy(&k, t + c, sizeof k);
+        o += f * k;
+        std::memcpy(out + c, &o, sizeof o);
+      }
+    }
+#else
+    for (int r = 0; r < S; ++r, out += stride, t += W)
+      for (int c = 0; c < W; ++c) out[c] += f * t[c];
+#endif
   }
 
   // Sub-grid index i -> element index m (may be outside [0, count)) and phase s in [0, n).
@@ -948,7 +1037,8 @@ class ArrayModel {
       }
       gap_[idx] = g;
       // above a finite cutoff the value may be only a bound; +inf (no surface) is final
-      state_[idx] = (g > cutoff && std::isfinite(g)) ? kBound : kOut;
+      const bool bound = (g > cutoff) & std::isfinite(g);
+      state_[idx] = bound ? kBound : kOut;
       if (st == kUnvisited) visited_[static_cast<size_t>(num_visited_++)] = static_cast<int>(idx);
       ++num_evaluations_;
     }
@@ -982,11 +1072,11 @@ class ArrayModel {
     double sum = 0.0;
     int n = 0;
     for (int k = 0; k < num_candidates_; ++k) {
+      // branch free: adding +0.0 leaves the sum's bits unchanged (it starts at +0.0)
       const double x = delta - gap_[static_cast<size_t>(candidates_[static_cast<size_t>(k)])];
-      if (x > 0.0) {
-        sum += x;
-        ++n;
-      }
+      const bool compressed = x > 0.0;
+      sum += compressed ? x : 0.0;
+      n += compressed;
     }
     if (count) *count = n;
     return sum;
@@ -1026,6 +1116,7 @@ class ArrayModel {
   void build_element_table() {
     ke_ = (kk_ + n_ - 1) / n_;  // |n·dc + k_u − s_u| <= kk with k_u, s_u in [0, n)
     const int span = 2 * ke_ + 1;
+    row_width_ = span + (span % 2);  // rows padded with a zero to an even width (render)
     // box weights of the element's sub-cells (plus partial overlaps), summing to 1
     const double w = c_.element_fill * c_.pitch_m;
     std::vector<double> box(static_cast<size_t>(n_), 0.0);
@@ -1037,11 +1128,11 @@ class ArrayModel {
     }
     for (double& b : box) b /= total;
     table_.assign(static_cast<size_t>(n_) * static_cast<size_t>(n_) * static_cast<size_t>(span) *
-                      static_cast<size_t>(span),
+                      static_cast<size_t>(row_width_),
                   0.0);
     for (int sv = 0; sv < n_; ++sv) {
       for (int su = 0; su < n_; ++su) {
-        double* t = &table_[static_cast<size_t>((sv * n_ + su) * span * span)];
+        double* t = &table_[static_cast<size_t>((sv * n_ + su) * span * row_width_)];
         for (int dr = -ke_; dr <= ke_; ++dr) {
           for (int dc = -ke_; dc <= ke_; ++dc) {
             double sum = 0.0;
@@ -1054,7 +1145,7 @@ class ArrayModel {
                 sum += bu * bv * kernel_1_m2(n_ * dc + ku - su, n_ * dr + kv - sv);
               }
             }
-            t[(dr + ke_) * span + (dc + ke_)] = sum;
+            t[(dr + ke_) * row_width_ + (dc + ke_)] = sum;
           }
         }
       }
@@ -1067,6 +1158,7 @@ class ArrayModel {
   double kernel_radius_ = 0.0;
   int kk_ = 0;            // kernel radius in cells
   int ke_ = 0;            // element reach of one source cell, in elements
+  int row_width_ = 1;     // table row stride: 2·ke + 1 rounded up to even
   int margin_ = 0;        // sub-grid cells beyond the array on each side
   int pad_ = 0;           // elements of padding around render()'s accumulator
   int gcols_ = 0, grows_ = 0;
@@ -1075,6 +1167,7 @@ class ArrayModel {
   std::vector<double> kernel_;
   std::vector<double> table_;
   mutable std::vector<double> work_;  // render()'s accumulator (scratch, sized at construction)
+  mutable std::vector<double> noise_;  // measure()'s draws (scratch, one per element)
   std::vector<double> grid_u_, grid_v_;
   std::vector<int> coarse_u_, phase_u_, coarse_v_, phase_v_;
   std::vector<double> element_u_, element_v_;

@@ -51,7 +51,8 @@ struct TipConfig {
   double thickness_m = 0.004;     // pad depth along the link at its centre; (0, 0.03]
   double stiffness_N_m = 1000.0;  // soft-contact normal stiffness of the pad skin; (0, 1e7]
   double damping_N_s_m = 5.0;     // soft-contact damping; [0, 1e4]
-  double friction = 1.0;          // Coulomb coefficient of the pad (combined as product); [0, 10]
+  double friction = 1.0;          // static Coulomb coefficient μs of the pad (pair: product); [0, 10]
+  double friction_kinetic = 1.0;  // kinetic μk of the pad; [0, friction]; not given: = friction
 };
 
 struct FingerConfig {
@@ -63,7 +64,7 @@ struct FingerConfig {
   std::array<double, 3> joint_max_deg{10.0, 10.0, 10.0};  // range per joint (0, 180]
   std::array<double, 3> initial_joint_deg{0.0, 0.0, 0.0}; // must lie inside the limits
   double joint_damping_Nm_s_rad = 0.0;                    // viscous joint damping; [0, 10]
-  double link_friction = 1.0;                             // friction of the link capsules
+  double link_friction = 1.0;                             // friction of the link capsules (μs = μk)
   TipConfig tip;
 };
 
@@ -72,7 +73,8 @@ struct PalmConfig {
   double width_m = 0.08;      // along x, centred at x = 0; (0, 1]
   double thickness_m = 0.01;  // (0, 0.1]
   double top_y_m = 0.0;       // y of the palm's contact surface
-  double friction = 1.0;
+  double friction = 1.0;          // static μs; [0, 10]
+  double friction_kinetic = 1.0;  // kinetic μk; [0, friction]; not given: = friction
 };
 
 struct HandConfig {
@@ -139,7 +141,7 @@ struct ObjectConfig {
   MeshConfig mesh;                             // mesh only
   double mass_kg = 0.03;              // (0, 10]
   double friction_static = 1.0;       // μs; [0, 10]
-  double friction_kinetic = 1.0;      // μk <= μs
+  double friction_kinetic = 1.0;      // μk; [0, friction_static]; not given: = friction_static
   double collision_margin_m = 0.0005; // Bullet margin; [0, 0.005]
   Pose2 X_WO{0.0, 0.06, 0.0};          // initial pose in the hand plane
 };

@@ -1,6 +1,16 @@
 #include "estimation/cost_functions.h"
 
+#include "estimation/object_estimators.h"
+
 namespace haptex::estimation::detail {
+
+bool FrictionCost::Evaluate(double const* const* parameters, double* residuals,
+                            double** jacobians) const {
+  double d = 0.0;
+  residuals[0] = friction_residual(parameters[0][0], normal_N_, tangential_N_, sigma_N_, &d);
+  if (jacobians && jacobians[0]) jacobians[0][0] = d;
+  return true;
+}
 
 bool ProfileSampleCost::Evaluate(double const* const* parameters, double* residuals,
                                  double** jacobians) const {

@@ -91,6 +91,18 @@ class RollingCost final : public ceres::SizedCostFunction<1, 1> {
   double inv_sigma_;
 };
 
+// Friction: (|f_t| − μ f_n) / σ for one sliding sample; one parameter μ (object_estimators.h).
+class FrictionCost final : public ceres::SizedCostFunction<1, 1> {
+ public:
+  FrictionCost(double normal_N, double tangential_N, double sigma_N)
+      : normal_N_(normal_N), tangential_N_(tangential_N), sigma_N_(sigma_N) {}
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override;
+
+ private:
+  double normal_N_, tangential_N_, sigma_N_;
+};
+
 // (C) a measured point or normal at arc length s. Parameter blocks: the pose {x₀, y₀, θ₀}, then
 // κ_0 .. κ_last (one block of size 1 each; last = grid.last_node(s)).
 class ProfileSampleCost final : public ceres::CostFunction {

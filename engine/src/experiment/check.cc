@@ -125,6 +125,8 @@ class Checker {
   }
 
   void name(const std::string& path, const std::string& value);
+  void kinetic_friction(const std::string& static_path, double mu_static, const std::string& kinetic_path,
+                        double mu_kinetic);
   void tip(const std::string& path, const TipConfig& tip);
   void finger(const std::string& path, const FingerConfig& finger);
   void object(const std::string& path, const ObjectConfig& object);
@@ -147,6 +149,20 @@ void Checker::name(const std::string& path, const std::string& value) {
                  "(at least one, not '.' or '..'), since it names run directories");
 }
 
+// μk in [0, 10] and not above μs (the static coefficient at static_path).
+void Checker::kinetic_friction(const std::string& ms, double mu_static, const std::string& mk, double mu_kinetic) {
+  range(mk, mu_kinetic, closed(0.0, 10.0), "");
+  const std::string static_key = ms.substr(ms.find_last_of('.') + 1);
+  const std::string kinetic_key = mk.substr(mk.find_last_of('.') + 1);
+  if (!skip(ms) && !skip(mk) && mu_kinetic > mu_static && mu_kinetic >= 0.0 && mu_static >= 0.0) {
+    const std::string at = pick(mk, ms);
+    report(at, at == mk ? shown(mk, mu_kinetic) + " is greater than " + static_key + " = " +
+                              format_double(mu_static) + "; allowed " + kinetic_key + " <= " + static_key
+                        : shown(ms, mu_static) + " is less than " + kinetic_key + " = " +
+                              format_double(mu_kinetic) + "; allowed " + static_key + " >= " + kinetic_key);
+  }
+}
+
 void Checker::tip(const std::string& path, const TipConfig& tip) {
   range(path + ".radius_m", tip.radius_m, closed(0.002, 0.2), "m");
   range(path + ".half_width_m", tip.half_width_m, open_closed(0.0, 0.05), "m");
@@ -154,6 +170,7 @@ void Checker::tip(const std::string& path, const TipConfig& tip) {
   range(path + ".stiffness_N_m", tip.stiffness_N_m, open_closed(0.0, 1e7), "N/m");
   range(path + ".damping_N_s_m", tip.damping_N_s_m, closed(0.0, 1e4), "N s/m");
   range(path + ".friction", tip.friction, closed(0.0, 10.0), "");
+  kinetic_friction(path + ".friction", tip.friction, path + ".friction_kinetic", tip.friction_kinetic);
   // a round pad is an arc across the pad's width: its radius cannot be smaller than the half width
   const std::string r = path + ".radius_m";
   const std::string w = path + ".half_width_m";
@@ -293,19 +310,7 @@ void Checker::object(const std::string& path, const ObjectConfig& o) {
 
   range(path + ".mass_kg", o.mass_kg, open_closed(0.0, 10.0), "kg");
   range(path + ".friction_static", o.friction_static, closed(0.0, 10.0), "");
-  range(path + ".friction_kinetic", o.friction_kinetic, closed(0.0, 10.0), "");
-  const std::string ms = path + ".friction_static";
-  const std::string mk = path + ".friction_kinetic";
-  if (!skip(ms) && !skip(mk) && o.friction_kinetic > o.friction_static &&
-      o.friction_kinetic >= 0.0 && o.friction_static >= 0.0) {
-    const std::string at = pick(mk, ms);
-    report(at, at == mk ? shown(mk, o.friction_kinetic) + " is greater than friction_static = " +
-                              format_double(o.friction_static) +
-                              "; allowed friction_kinetic <= friction_static"
-                        : shown(ms, o.friction_static) + " is less than friction_kinetic = " +
-                              format_double(o.friction_kinetic) +
-                              "; allowed friction_static >= friction_kinetic");
-  }
+  kinetic_friction(path + ".friction_static", o.friction_static, path + ".friction_kinetic", o.friction_kinetic);
   range(path + ".collision_margin_m", o.collision_margin_m, closed(0.0, 0.005), "m");
 }
 
@@ -355,6 +360,7 @@ void check_experiment(const ExperimentConfig& c, LoadState& state) {
   check.range("hand.palm.width_m", palm.width_m, open_closed(0.0, 1.0), "m");
   check.range("hand.palm.thickness_m", palm.thickness_m, open_closed(0.0, 0.1), "m");
   check.range("hand.palm.friction", palm.friction, closed(0.0, 10.0), "");
+  check.kinetic_friction("hand.palm.friction", palm.friction, "hand.palm.friction_kinetic", palm.friction_kinetic);
   check.finger("hand.left", c.scene.hand.left);
   check.finger("hand.right", c.scene.hand.right);
 

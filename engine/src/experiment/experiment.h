@@ -9,11 +9,15 @@
 // This module is the only one that includes the YAML library.
 #pragma once
 
+#include <haptex/plugin_abi.h>
+
 #include "core/scene.h"
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace haptex {
@@ -117,5 +121,20 @@ ExperimentConfig load_experiment_from_string(const std::string& yaml_text,
 // under a top-level `provenance:` mapping, which the loader accepts and ignores.
 std::string resolved_yaml(const ExperimentConfig& config,
                           const std::map<std::string, std::string>& provenance = {});
+
+// Every declared parameter of the plugin a choice names, (name, value text) in declaration order:
+// the given value or the default. The plugin host knows the plugins (this module does not), so
+// the caller supplies it, typically
+//   [&](const PluginChoice& c, haptex_plugin_kind k) {
+//     return ResolvedParams::resolve(*registry.require(c, k).descriptor, c).as_text(); }
+using DeclaredParams =
+    std::function<std::vector<std::pair<std::string, std::string>>(const PluginChoice&, haptex_plugin_kind)>;
+
+// Adds to the controller, every sensor and (when exploration is enabled) the planner each
+// declared parameter that the choice does not give, as its default's text, so that
+// resolved_yaml() lists every parameter with its value. Given parameters stay as written, so
+// loading the resolved text and doing this again changes nothing (validate -> resolved ->
+// validate is the same text). @throws whatever `declared` throws (unknown plugin, bad params).
+void add_declared_params(ExperimentConfig& config, const DeclaredParams& declared);
 
 }  // namespace haptex

@@ -11,7 +11,8 @@
 //   duration_s: 3.0          # (0, 3600]
 //   world: {time_step_s: 0.001, substeps: 1, gravity_m_s2: [0, -9.81], solver_iterations: 10}
 //   hand:
-//     palm: {enabled: true, width_m: 0.08, thickness_m: 0.01, top_y_m: 0.0, friction: 1.0}
+//     palm: {enabled: true, width_m: 0.08, thickness_m: 0.01, top_y_m: 0.0, friction: 1.0,
+//            friction_kinetic: 1.0}
 //     left:                  # FingerConfig; `right:` has the same keys
 //       base_W: {x_m: -0.05, y_m: 0.0, theta_deg: 90}   # Pose2: degrees in the file, radians in
 //                                                        # the struct
@@ -24,7 +25,9 @@
 //       joint_damping_Nm_s_rad: 0.0
 //       link_friction: 1.0
 //       tip: {shape: flat, radius_m: 0.025, half_width_m: 0.01, thickness_m: 0.004,
-//             stiffness_N_m: 1000, damping_N_s_m: 5, friction: 1.0}   # shape: flat | round
+//             stiffness_N_m: 1000, damping_N_s_m: 5, friction: 1.0,   # shape: flat | round
+//             friction_kinetic: 1.0}   # friction = μs; friction_kinetic = μk <= μs (not given:
+//                                      # = friction; same for the palm's and the object's)
 //   object:
 //     file: ../objects/ball.yaml   # optional, relative to this file's folder; the object file's
 //                                  # top level is an object mapping (the keys below, no `file`);
@@ -41,7 +44,7 @@
 //          X_OP: {x_m: 0, y_m: 0, theta_deg: 0}}
 //     mass_kg: 0.03
 //     friction_static: 1.0
-//     friction_kinetic: 1.0        # <= friction_static
+//     friction_kinetic: 1.0        # <= friction_static; not given: = friction_static
 //     collision_margin_m: 0.0005
 //     X_WO: {x_m: 0, y_m: 0.06, theta_deg: 0}
 //   controller:
@@ -635,6 +638,17 @@ ExperimentConfig load(const std::string& text, const std::string& source,
                   "required key is missing; allowed: an unsigned 64-bit integer, e.g. 'seed: 1'");
 
   for (const std::string& o : overrides) apply_override(o, state, base_dir, config);
+
+  // A kinetic coefficient no layer gave follows its static one (μk = μs: no stick-slip), so that
+  // lowering `friction` alone never makes μk > μs.
+  auto follow = [&](const char* kinetic_path, double& kinetic, double mu_static) {
+    if (!state.given(kinetic_path)) kinetic = mu_static;
+  };
+  HandConfig& hand = config.scene.hand;
+  follow("hand.palm.friction_kinetic", hand.palm.friction_kinetic, hand.palm.friction);
+  follow("hand.left.tip.friction_kinetic", hand.left.tip.friction_kinetic, hand.left.tip.friction);
+  follow("hand.right.tip.friction_kinetic", hand.right.tip.friction_kinetic, hand.right.tip.friction);
+  follow("object.friction_kinetic", config.scene.object.friction_kinetic, config.scene.object.friction_static);
 
   check_experiment(config, state);
   if (!state.problems.empty()) throw ConfigError(state.problems);

@@ -145,6 +145,7 @@ void visit_fields(V& v, TipConfig& s) {
   v("stiffness_N_m", s.stiffness_N_m);
   v("damping_N_s_m", s.damping_N_s_m);
   v("friction", s.friction);
+  v("friction_kinetic", s.friction_kinetic);
 }
 
 template <class V>
@@ -168,6 +169,7 @@ void visit_fields(V& v, PalmConfig& s) {
   v("thickness_m", s.thickness_m);
   v("top_y_m", s.top_y_m);
   v("friction", s.friction);
+  v("friction_kinetic", s.friction_kinetic);
 }
 
 template <class V>

@@ -154,6 +154,17 @@ class Writer {
 }  // namespace
 }  // namespace experiment_detail
 
+void add_declared_params(ExperimentConfig& config, const DeclaredParams& declared) {
+  auto add = [&](PluginChoice& choice, haptex_plugin_kind kind) {
+    for (const auto& [name, text] : declared(choice, kind))
+      if (!choice.params.count(name)) choice.params[name] = RawParam{text, true, {}};
+  };
+  add(config.controller, HAPTEX_KIND_CONTROLLER);
+  for (PluginChoice& sensor : config.sensors) add(sensor, HAPTEX_KIND_SENSOR);
+  // (a disabled section is written only when it differs from the defaults: leave it alone)
+  if (config.exploration.enabled) add(config.exploration.planner, HAPTEX_KIND_PLANNER);
+}
+
 std::string resolved_yaml(const ExperimentConfig& config,
                           const std::map<std::string, std::string>& provenance) {
   using experiment_detail::Writer;

@@ -15,10 +15,30 @@
 
 #include "core/scene.h"
 
+#include <array>
 #include <string>
 #include <vector>
 
 namespace haptex {
+
+// A convex polyhedron with its exact signed distance: the convex hull of a convex_hull part's
+// points (convex_hull_shape()), as face planes (outward unit normals n, n·x = offset on the face)
+// and triangles. signed_distance_m() is exact everywhere: inside, the largest n·x − offset (the
+// nearest face plane); outside, the distance to the nearest face triangle (only faces the point
+// is above are tried, and those whose plane distance or bounding sphere already rules them out
+// are skipped). O(faces) per query.
+struct ConvexHullShape {
+  std::vector<double> nx, ny, nz, offset;          // per face
+  std::vector<std::array<Vec3, 3>> triangles;      // per face, counter-clockwise from outside
+  std::vector<Vec3> centres;                       // per face: bounding sphere
+  std::vector<double> radii;
+  bool empty() const { return offset.empty(); }
+  double signed_distance_m(double x, double y, double z) const;  // +inf when empty
+};
+
+// The convex hull of `points` (at least 4, spanning a volume). @throws std::invalid_argument for
+// fewer points, non-finite ones, or points with no volume. Coplanar and duplicate points are fine.
+ConvexHullShape convex_hull_shape(const std::vector<Vec3>& points);
 
 // A convex part of the object for collision, in the object frame O. A compound object (ball with
 // a ridge, say) has several; the world unites them in one rigid body.
@@ -35,7 +55,16 @@ struct ObjectGeometry {
   double inertia_zz_kg_m2 = 0.0;       // about the z axis through com_O
   double bounding_radius_m = 0.0;      // max distance of any surface point (3-D) from O's origin
   double volume_m3 = 0.0;              // volume of the union of the parts
+  // Per part (parallel to `parts`, or empty): the hull of a convex_hull part (its points in the
+  // part frame), empty for the other kinds. Not filled by build_object_geometry (the hull of a
+  // scanned mesh's ~8000 vertices takes 7–110 ms, and the world does not need it): call
+  // add_hull_shapes(); ObjectDistanceField builds its own.
+  std::vector<ConvexHullShape> hulls;
 };
+
+// Fills geometry.hulls for its convex_hull parts. @throws std::invalid_argument naming the part
+// when a part's points bound no volume.
+void add_hull_shapes(ObjectGeometry& geometry);
 
 // Mass properties of a union of parts, all centred on the plane z = 0 (uniform density).
 struct MassProperties {
@@ -131,16 +160,19 @@ TrueContour true_contour(const ObjectConfig& object, double spacing_m = 1e-4);
 //    overlap (the value is >= the true signed distance; it is still 1-Lipschitz, so sphere
 //    tracing on it never steps across the surface from either side).
 // Implemented in signed_distance.cc. Pure, allocation free, safe to call from the tick loop.
-// Convex-hull parts (mesh objects) are not supported yet and are left out of the minimum (+inf),
-// so a mesh object is invisible to this distance. With no parts at all it is +inf.
+// A convex-hull part (mesh objects) is the exact convex hull of its points, taken from
+// geometry.hulls[i] (add_hull_shapes()); a hull part without one is left out of the minimum
+// (+inf). With no parts at all it is +inf.
 double signed_distance_m(const ObjectGeometry& geometry, double x_O, double y_O, double z_O);
 
 // The same function with each part's rotation precomputed (no trigonometry per query): what a
-// shape query called thousands of times per tick should hold. Copies the parts it needs.
+// shape query called thousands of times per tick should hold. Copies the parts it needs, and
+// builds the convex hull of every convex_hull part that geometry.hulls does not hold (@throws
+// std::invalid_argument as add_hull_shapes).
 class ObjectDistanceField {
  public:
   explicit ObjectDistanceField(const ObjectGeometry& geometry);
-  // Identical to signed_distance_m(geometry, x_O, y_O, z_O) up to rounding.
+  // Identical to signed_distance_m(geometry, x_O, y_O, z_O) up to rounding (with the hulls added).
   double signed_distance_m(double x_O, double y_O, double z_O) const;
 
  private:
@@ -148,7 +180,9 @@ class ObjectDistanceField {
     PrimitiveConfig config;
     double cos_theta = 1.0;
     double sin_theta = 0.0;
+    int hull = -1;  // index into hulls_, convex_hull parts only (an index: copies stay valid)
   };
+  std::vector<ConvexHullShape> hulls_;
   std::vector<Part> parts_;
 };
 

@@ -4,13 +4,17 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace haptex {
 
 namespace {
 
-// Signed distance of a point given in the part's own frame P to that part.
-double part_signed_distance_m(const PrimitiveConfig& part, double x_P, double y_P, double z) {
+// Signed distance of a point given in the part's own frame P to that part (`hull`: the part's
+// convex hull, for convex_hull parts; nullptr leaves such a part out, +inf).
+double part_signed_distance_m(const PrimitiveConfig& part, const ConvexHullShape* hull, double x_P, double y_P,
+                              double z) {
   switch (part.kind) {
     case PrimitiveKind::sphere:
       return std::sqrt(x_P * x_P + y_P * y_P + z * z) - part.radius_m;
@@ -30,46 +34,77 @@ double part_signed_distance_m(const PrimitiveConfig& part, double x_P, double y_
       return outside + std::min(std::max({ex, ey, ez}), 0.0);
     }
     case PrimitiveKind::convex_hull:
-      // Not supported yet (mesh objects): the hull's faces are not kept in the part, only its
-      // points. +inf leaves the part out of the union's minimum.
+      if (hull != nullptr) return hull->signed_distance_m(x_P, y_P, z);
       break;
   }
   return std::numeric_limits<double>::infinity();
 }
 
 // The point in the part frame, p_P = R(-theta) (p_O - p_OP), from the rotation's cos and sin.
-double part_distance_in_O(const PrimitiveConfig& part, double c, double s, double x_O, double y_O,
-                          double z_O) {
+double part_distance_in_O(const PrimitiveConfig& part, const ConvexHullShape* hull, double c, double s,
+                          double x_O, double y_O, double z_O) {
   const double dx = x_O - part.X_OP.x_m;
   const double dy = y_O - part.X_OP.y_m;
-  return part_signed_distance_m(part, c * dx + s * dy, -s * dx + c * dy, z_O);
+  return part_signed_distance_m(part, hull, c * dx + s * dy, -s * dx + c * dy, z_O);
+}
+
+ConvexHullShape part_hull(const PrimitiveConfig& part, size_t i) {
+  try {
+    return convex_hull_shape(part.points_O);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("object part " + std::to_string(i) + ": " + e.what());
+  }
+}
+
+const ConvexHullShape* hull_of(const ObjectGeometry& g, size_t i) {
+  if (g.parts[i].kind != PrimitiveKind::convex_hull || i >= g.hulls.size() || g.hulls[i].empty()) return nullptr;
+  return &g.hulls[i];
 }
 
 }  // namespace
 
+void add_hull_shapes(ObjectGeometry& geometry) {
+  geometry.hulls.resize(geometry.parts.size());
+  for (size_t i = 0; i < geometry.parts.size(); ++i)
+    if (geometry.parts[i].kind == PrimitiveKind::convex_hull && geometry.hulls[i].empty())
+      geometry.hulls[i] = part_hull(geometry.parts[i], i);
+}
+
 double signed_distance_m(const ObjectGeometry& geometry, double x_O, double y_O, double z_O) {
   double d = std::numeric_limits<double>::infinity();
-  for (const PrimitiveConfig& part : geometry.parts) {
+  for (size_t i = 0; i < geometry.parts.size(); ++i) {
+    const PrimitiveConfig& part = geometry.parts[i];
     const double theta = part.X_OP.theta_rad;
     const double c = theta == 0.0 ? 1.0 : std::cos(theta);
     const double s = theta == 0.0 ? 0.0 : std::sin(theta);
-    d = std::min(d, part_distance_in_O(part, c, s, x_O, y_O, z_O));
+    d = std::min(d, part_distance_in_O(part, hull_of(geometry, i), c, s, x_O, y_O, z_O));
   }
   return d;
 }
 
 ObjectDistanceField::ObjectDistanceField(const ObjectGeometry& geometry) {
   parts_.reserve(geometry.parts.size());
-  for (const PrimitiveConfig& part : geometry.parts) {
+  for (size_t i = 0; i < geometry.parts.size(); ++i) {
+    const PrimitiveConfig& part = geometry.parts[i];
     const double theta = part.X_OP.theta_rad;
-    parts_.push_back({part, theta == 0.0 ? 1.0 : std::cos(theta), theta == 0.0 ? 0.0 : std::sin(theta)});
+    Part p{part, theta == 0.0 ? 1.0 : std::cos(theta), theta == 0.0 ? 0.0 : std::sin(theta), -1};
+    p.config.points_O.clear();  // (the hull below holds what the distance needs)
+    if (const ConvexHullShape* h = hull_of(geometry, i)) {
+      hulls_.push_back(*h);
+      p.hull = static_cast<int>(hulls_.size()) - 1;
+    } else if (part.kind == PrimitiveKind::convex_hull) {
+      hulls_.push_back(part_hull(part, i));
+      p.hull = static_cast<int>(hulls_.size()) - 1;
+    }
+    parts_.push_back(std::move(p));
   }
 }
 
 double ObjectDistanceField::signed_distance_m(double x_O, double y_O, double z_O) const {
   double d = std::numeric_limits<double>::infinity();
   for (const Part& p : parts_)
-    d = std::min(d, part_distance_in_O(p.config, p.cos_theta, p.sin_theta, x_O, y_O, z_O));
+    d = std::min(d, part_distance_in_O(p.config, p.hull >= 0 ? &hulls_[static_cast<size_t>(p.hull)] : nullptr,
+                                       p.cos_theta, p.sin_theta, x_O, y_O, z_O));
   return d;
 }
 

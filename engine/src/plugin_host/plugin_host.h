@@ -120,6 +120,9 @@ class PluginInstance {
   ~PluginInstance();
 
   const std::string& name() const { return name_; }
+  // The plugin's kind (haptex_plugin_kind) and version; 0 and "" for a moved-from instance.
+  int kind() const { return descriptor_ ? descriptor_->kind : 0; }
+  std::string version() const { return descriptor_ && descriptor_->version ? descriptor_->version : ""; }
   // Both return an empty string on success (without allocating), else
   // "plugin 'name' failed in reset: message" / "plugin 'name' failed in step: message".
   // They never throw. A plugin without a reset function succeeds trivially.

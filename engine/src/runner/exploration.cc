@@ -9,6 +9,9 @@
 #include "phase/phase_machine.h"
 #include "runner/output_files.h"
 #include "runner/run_stats.h"
+#include "runner/sensor_set.h"
+#include "runner/tactile_scoring.h"
+#include "runner/stick_slip_monitor.h"
 #include "world/world.h"
 
 #include <haptex/finger_kinematics.hpp>
@@ -22,6 +25,7 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <memory>
 #include <vector>
 
 namespace haptex {
@@ -424,11 +428,10 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
         {"planner_plugin_library", planner_plugin.library_path},
     };
     ExperimentConfig resolved = config;
-    for (const auto& [name, text] : controller_params.as_text())
-      if (!resolved.controller.params.count(name)) resolved.controller.params[name] = RawParam{text, true, {}};
-    for (const auto& [name, text] : planner_params.as_text())
-      if (!resolved.exploration.planner.params.count(name))
-        resolved.exploration.planner.params[name] = RawParam{text, true, {}};
+    // every declared parameter of every plugin (controller, sensors, planner) with its value
+    add_declared_params(resolved, [&](const PluginChoice& c, haptex_plugin_kind k) {
+      return ResolvedParams::resolve(*registry.require(c, k).descriptor, c).as_text();
+    });
     if (write) write_file_atomically(dir + "/config.resolved.yaml", resolved_yaml(resolved, provenance));
   }
 
@@ -438,7 +441,20 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
   Rng planner_rng = trial_rng.fork(kPlannerStream);
   PluginInstance controller = PluginInstance::create(controller_plugin, controller_params);
   PluginInstance planner = PluginInstance::create(planner_plugin, planner_params);
+  SensorSet sensors(config, registry, trial_rng);
+  if (write) sensors.open_tactile_log(dir);
   Coverage coverage(config.scene.object);
+  // stick-slip of each fingertip from its tangential and normal force (events.jsonl)
+  StickSlipMonitorConfig stick_slip_config;
+  stick_slip_config.sample_period_s = config.scene.world.time_step_s;
+  StickSlipMonitor stick_slip(stick_slip_config);
+  // tactile images scored against the exact contact (summary.json) and their sharpness (timeseries)
+  std::unique_ptr<ObjectDistanceField> truth_field;
+  int tactile_sensor = -1;
+  for (size_t i = 0; i < config.sensors.size() && tactile_sensor < 0; ++i)
+    if (config.sensors[i].name == "haptex.sensor.tactile_array") tactile_sensor = static_cast<int>(i);
+  if (tactile_sensor >= 0) truth_field = std::make_unique<ObjectDistanceField>(build_object_geometry(config.scene.object));
+  std::array<TactileLocalisationScore, 2> tactile_score;
 
   EventLog events;
   CsvWriter timeseries;
@@ -457,8 +473,18 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
                                "_tip_tangential_force_N", "_workspace_margin_deg", "_link_contacts"})
       columns.push_back(std::string(f) + suffix);
   }
-  const std::string reset_error = controller.reset(world.view());
+  std::string reset_error = controller.reset(world.view());
+  if (reset_error.empty()) reset_error = sensors.reset(world.view());
+  // Step 1 of tick 0: sensors read the initial state.
+  if (reset_error.empty()) reset_error = sensors.sense(world.view());
   const std::string planner_reset_error = planner.reset(world.view());
+  const size_t first_sensor_column = columns.size();
+  for (const std::string& c : sensors.channel_columns()) columns.push_back(c);
+  const size_t first_sharpness_column = columns.size();
+  if (tactile_sensor >= 0)
+    for (const char* f : kFingerNames)
+      for (const char* suffix : {"_tactile_peak_to_mean", "_tactile_elongation", "_tactile_peak_fraction"})
+        columns.push_back(std::string(f) + suffix);
   const haptex_channels* channels = controller.channels();
   const int num_channels = channels ? std::clamp<int>(channels->count, 0, HAPTEX_MAX_CHANNELS) : 0;
   for (int i = 0; i < num_channels; ++i)
@@ -800,10 +826,27 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
       break;
     }
 
+    // Step 1 of the next tick: sensors read the state this step produced (so the row logged
+    // below holds the state and its measurements together).
+    {
+      const std::string sense_error = sensors.sense(view);
+      if (!sense_error.empty()) {
+        status = "failed";
+        reason = sense_error;
+        break;
+      }
+    }
+
     // ---- metrics of the new state
     theta_true_unwrapped += wrap_pi(view.X_WO.theta_rad - last_theta_true);
     last_theta_true = view.X_WO.theta_rad;
     const Sensed after = sense(view);
+    // stick-slip of the sliding finger, while it slides (phase changes and start-up ramps move
+    // the forces too, and are not stick-slip)
+    for (int f = 0; f < 2; ++f)
+      if (out.roles.moving_finger == f && t_move > 0)
+        if (const auto e = stick_slip.update(view.time_s, f, after.tip_tangential_N[f], after.tip_normal_N[f]))
+          events.write(event_json(view, "stick_slip", e->details()));
     for (int f = 0; f < 2; ++f) {
       if (after.tip_touch[f]) coverage.touch(f, after.p_WC_tip[f], view.X_WO);
       if (after.tip_touch[f] != tip_in_contact_logged[f]) {
@@ -854,6 +897,26 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
         row[k++] = rad_to_deg(kin::workspace_margin_rad(finger));
         row[k++] = after.link_contacts[f];
       }
+      k = first_sensor_column;  // sensor channels, tactile sharpness, then the controller's
+      sensors.channel_values(row.data() + k);
+      k += sensors.channel_columns().size();
+      if (tactile_sensor >= 0) {
+        k = first_sharpness_column;
+        for (int f = 0; f < 2; ++f) {
+          const haptex_sensor_output& so = sensors.output(static_cast<size_t>(tactile_sensor));
+          const haptex_tactile_frame* frame = nullptr;
+          for (int i = 0; i < so.num_tactile; ++i)
+            if (so.tactile[i].finger == f) frame = &so.tactile[i];
+          ImageSharpness sh;
+          if (frame && frame->in_contact) sh = image_sharpness(frame->pressure_Pa, frame->rows, frame->cols, frame->pitch_m);
+          row[k++] = sh.peak_to_mean;
+          row[k++] = sh.elongation;
+          row[k++] = sh.peak_fraction;
+          // localisation against the exact contact (about 800 rays: at the logging rate only)
+          if (frame && frame->in_contact && truth_field)
+            tactile_score[static_cast<size_t>(f)].add(frame->centroid_u_m, true_pad_contact(*truth_field, view.fingers[f], view.X_WO));
+        }
+      }
       for (int i = 0; i < num_channels; ++i) row[k++] = channels->values[i];
       timeseries.write_row(row.data());
     }
@@ -889,6 +952,7 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
                         {"region", plan.region}});
 
   timeseries.close();
+  sensors.close();
   events.write(event_json(view, "trial_end", {{"status", status}, {"reason", reason}}));
   events.close();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -942,6 +1006,13 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
   summary["moving_finger_normal_force_N"] = {{"left", normal_force_moving[0].json()},
                                              {"right", normal_force_moving[1].json()},
                                              {"target", ex.normal_force_N}};
+  summary["stick_slip_events"] = {{"left", stick_slip.events(0)}, {"right", stick_slip.events(1)},
+                                  {"note", "detected from the tips' tangential force (haptex/stick_slip.hpp force-drop detector); "
+                                           "each is a stick_slip line in events.jsonl"}};
+  if (tactile_sensor >= 0)
+    summary["tactile_localisation"] = {{"left", tactile_score[0].json()}, {"right", tactile_score[1].json()},
+                                       {"note", "image centroid vs the exact contact on the pad (across the pad), over the "
+                                                "logged in-contact frames"}};
   summary["time_at_joint_limits_s"] = static_cast<double>(ticks_at_limit) * h;
   summary["time_with_link_contacts_s"] = static_cast<double>(ticks_with_link_contacts) * h;
   summary["object_final_offset_m"] = std::hypot(view.X_WO.x_m - X_WO_initial.x_m, view.X_WO.y_m - X_WO_initial.y_m);

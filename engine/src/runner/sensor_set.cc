@@ -18,6 +18,8 @@ double query_signed_distance(void* context, double x_O_m, double y_O_m, double z
 SensorSet::SensorSet(const ExperimentConfig& config, const PluginRegistry& registry,
                      const Rng& trial_rng) {
   if (config.sensors.empty()) return;
+  // tactile frames at the time series' rate: every tick at 1 kHz would be ~2.6 MB per second
+  tactile_every_ticks_ = std::max(1, config.output.timeseries_every_ticks);
   distance_field_ = std::make_unique<ObjectDistanceField>(build_object_geometry(config.scene.object));
   for (size_t i = 0; i < config.sensors.size(); ++i) {
     const PluginChoice& choice = config.sensors[i];
@@ -58,7 +60,8 @@ std::string SensorSet::sense(const haptex_world_view& view) {
     const std::string error = s.instance.step(&input, &output);
     if (!error.empty()) return error;
     const int frames = std::clamp<int>(output.num_tactile, 0, HAPTEX_NUM_FINGERS);
-    for (int f = 0; f < frames; ++f) write_frame(static_cast<int>(i), view, output.tactile[f]);
+    if (view.tick % static_cast<uint64_t>(tactile_every_ticks_) == 0)
+      for (int f = 0; f < frames; ++f) write_frame(static_cast<int>(i), view, output.tactile[f]);
   }
   return {};
 }

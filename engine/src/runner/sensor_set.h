@@ -34,7 +34,11 @@ class SensorSet {
   void channel_values(double* out) const;
   // Versions for the provenance record: "name version".
   std::vector<std::string> descriptions() const;
-  // Opens <dir>/tactile.csv (the header is written with the first frame). Empty dir: no file.
+  // The latest output of sensor i (its tactile frames and channels), valid until the next sense().
+  const haptex_sensor_output& output(size_t i) const { return *sensors_[i].output; }
+  size_t size() const { return sensors_.size(); }
+  // Opens <dir>/tactile.csv (the header is written with the first frame, then one frame per
+  // output.timeseries_every_ticks ticks). Empty dir: no file.
   void open_tactile_log(const std::string& dir);
   void close();
 
@@ -57,6 +61,7 @@ class SensorSet {
   CsvWriter tactile_;
   size_t tactile_elements_ = 0;
   std::vector<double> tactile_row_;
+  int tactile_every_ticks_ = 1;
 };
 
 }  // namespace haptex

@@ -31,6 +31,10 @@
 #include "world/world.h"
 
 #include "world/bullet_includes.h"
+#include "world/bullet_setup.h"
+#include "world/round_pad_shape.h"
+#include "world/world_checks.h"
+#include "world/stick_slip_friction.h"
 
 #include "core/errors.h"
 #include "objects/objects.h"
@@ -58,15 +62,9 @@ constexpr int kFingers = HAPTEX_NUM_FINGERS;
 constexpr int kJoints = HAPTEX_JOINTS_PER_FINGER;
 constexpr int kDistal = kJoints - 1;
 
-// Collision filtering (groups and masks are both checked by the broadphase): the palm touches
-// only the object; a finger's links touch the object and the other finger's links (links of the
-// same finger never collide: setHasSelfCollision(false)); the object touches everything.
-constexpr int kGroupPalm = 1 << 6;
-constexpr int kGroupObject = 1 << 7;
-constexpr int kGroupFinger[kFingers] = {1 << 8, 1 << 9};
-constexpr int kMaskPalm = kGroupObject;
-constexpr int kMaskObject = kGroupPalm | kGroupFinger[0] | kGroupFinger[1];
-constexpr int kMaskFinger[kFingers] = {kGroupObject | kGroupFinger[1], kGroupObject | kGroupFinger[0]};
+// Collision filtering (which pairs the broadphase may pair): world/bullet_setup.h.
+using world_detail::BodyRole;
+using world_detail::collision_filter;
 
 constexpr double kPalmDepth_m = 0.03;   // palm extent along z
 constexpr double kPalmMargin_m = 0.001;  // inside the box: Bullet keeps a box's outer size
@@ -210,8 +208,21 @@ class PlanarMultiBodyWorld final : public btMultiBodyDynamicsWorld {
 
   void solveConstraints(btContactSolverInfo& info) override {
     share_soft_contact_stiffness(*getDispatcher());
+    if (friction != nullptr) friction->before_solve(*getDispatcher());  // μs/μk per pair
     btMultiBodyDynamicsWorld::solveConstraints(info);
   }
+
+  // Tuned broadphase (world/bullet_setup.h); 0 keeps Bullet's own 2 cm (the naive set-up).
+  void updateAabbs() override {
+    if (aabb_growth_m > 0.0) {
+      world_detail::update_aabbs(*this, aabb_growth_m);
+    } else {
+      btMultiBodyDynamicsWorld::updateAabbs();
+    }
+  }
+
+  world_detail::StickSlipFriction* friction = nullptr;  // owned by World::Impl
+  double aabb_growth_m = 0.0;
 };
 
 }  // namespace
@@ -235,7 +246,7 @@ struct World::Impl {
     btVector3 lateral_impulse{0.0, 0.0, 0.0};  // sum over substeps [N·s], on body A
   };
 
-  explicit Impl(const SceneConfig& s);
+  Impl(const SceneConfig& s, const WorldOptions& o);
   ~Impl();
 
   void teardown();
@@ -263,6 +274,7 @@ struct World::Impl {
   }
 
   SceneConfig scene;
+  WorldOptions options;
   ObjectGeometry geometry;
   double h = 0.0;      // tick
   double h_sub = 0.0;  // internal step
@@ -270,9 +282,10 @@ struct World::Impl {
 
   // Bullet infrastructure (destroyed explicitly in ~Impl, world first).
   std::unique_ptr<btDefaultCollisionConfiguration> collision_config;
-  std::unique_ptr<btCollisionDispatcher> dispatcher;
+  std::unique_ptr<world_detail::CullingDispatcher> dispatcher;
+  std::unique_ptr<world_detail::DeterministicPairCache> pair_cache;  // outlives the broadphase
   std::unique_ptr<btBroadphaseInterface> broadphase;
-  std::unique_ptr<btMultiBodyConstraintSolver> solver;
+  std::unique_ptr<world_detail::CountingMultiBodySolver> solver;
   std::unique_ptr<btMultiBodyDynamicsWorld> world;
 
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
@@ -281,8 +294,11 @@ struct World::Impl {
   std::array<Finger, kFingers> fingers;
 
   haptex_commands commands{};
+  world_detail::StickSlipFriction friction;  // static/kinetic friction with a stick state per pair
+  haptex_vec2 object_force_W{0.0, 0.0};      // set_object_force_W(), for the next tick only
   long internal_steps = 0;
   int substeps_this_tick = 0;
+  bool bullet_only = false;  // inside step_bullet_only()
   std::array<Tracked, kMaxTracked> tracked{};
   int num_tracked = 0;
   std::uintptr_t next_contact_id = 1;
@@ -291,7 +307,7 @@ struct World::Impl {
   haptex_world_view view{};
 };
 
-World::Impl::Impl(const SceneConfig& s) : scene(s) {
+World::Impl::Impl(const SceneConfig& s, const WorldOptions& o) : scene(s), options(o) {
   h = scene.world.time_step_s;
   substeps = scene.world.substeps;
   validate();
@@ -304,6 +320,8 @@ World::Impl::Impl(const SceneConfig& s) : scene(s) {
     build_object();
     build_finger(HAPTEX_FINGER_LEFT, scene.hand.left);
     build_finger(HAPTEX_FINGER_RIGHT, scene.hand.right);
+    if (options.cull_narrowphase)  // once every shape is in (world/bullet_setup.h)
+      static_cast<PlanarMultiBodyWorld&>(*world).aabb_growth_m = world_detail::aabb_growth_m(*world);
   } catch (...) {
     teardown();  // the destructor does not run for a half-built Impl
     throw;
@@ -438,11 +456,15 @@ void World::Impl::validate() const {
 
 void World::Impl::build_world() {
   collision_config = std::make_unique<btDefaultCollisionConfiguration>();
-  dispatcher = std::make_unique<btCollisionDispatcher>(collision_config.get());
-  broadphase = std::make_unique<btDbvtBroadphase>();
-  solver = std::make_unique<btMultiBodyConstraintSolver>();
-  world = std::make_unique<PlanarMultiBodyWorld>(dispatcher.get(), broadphase.get(),
-                                                 solver.get(), collision_config.get());
+  dispatcher = std::make_unique<world_detail::CullingDispatcher>(collision_config.get(),
+                                                                options.cull_narrowphase);
+  pair_cache = std::make_unique<world_detail::DeterministicPairCache>();  // no heap use per step
+  broadphase = std::make_unique<btDbvtBroadphase>(pair_cache.get());
+  solver = std::make_unique<world_detail::CountingMultiBodySolver>();
+  auto planar = std::make_unique<PlanarMultiBodyWorld>(dispatcher.get(), broadphase.get(),
+                                                       solver.get(), collision_config.get());
+  planar->friction = &friction;
+  world = std::move(planar);
   world->setGravity(btVector3(scene.world.gravity_m_s2.x, scene.world.gravity_m_s2.y, 0.0));
   world->getSolverInfo().m_numIterations = scene.world.solver_iterations;
   world->getDispatchInfo().m_deterministicOverlappingPairs = true;
@@ -468,7 +490,9 @@ void World::Impl::build_palm() {
   set_surface(*palm, p.friction);
   make_rigid_without_contact_damping(*palm);
   tag(*palm, body_ref(HAPTEX_BODY_PALM, -1, -1));
-  world->addRigidBody(palm.get(), kGroupPalm, kMaskPalm);
+  friction.add_body(palm.get(), body_ref(HAPTEX_BODY_PALM, -1, -1), p.friction, p.friction_kinetic);
+  const auto filter = collision_filter(options.filter_pairs, BodyRole::palm);
+  world->addRigidBody(palm.get(), filter.group, filter.mask);
 }
 
 // A convex-hull part (mesh objects). Steps:
@@ -636,7 +660,49 @@ void World::Impl::build_object() {
   object->setAngularFactor(btVector3(0.0, 0.0, 1.0));
   object->setActivationState(DISABLE_DEACTIVATION);
   tag(*object, body_ref(HAPTEX_BODY_OBJECT, -1, -1));
-  world->addRigidBody(object.get(), kGroupObject, kMaskObject);
+  friction.add_body(object.get(), body_ref(HAPTEX_BODY_OBJECT, -1, -1), oc.friction_static, oc.friction_kinetic);
+  const auto filter = collision_filter(options.filter_pairs, BodyRole::object);
+  world->addRigidBody(object.get(), filter.group, filter.mask);
+}
+
+// The round pad's hull points, in the pad frame (origin at the link end, x along the link), in
+// the order RoundPadShape expects. Hull points are inset by the margin, which Bullet adds outside
+// a hull: an arc of radius R - m about the same centre dilated by m is the arc of radius R (apex
+// at the pad thickness t).
+struct RoundPad {
+  std::vector<btVector3> points;
+  double half_angle_rad = 0.0;
+  double margin_m = 0.0;
+};
+
+RoundPad round_pad(const TipConfig& tip) {
+  const double t = tip.thickness_m, hw = tip.half_width_m;
+  const double m = std::min(kPadMargin_m, 0.25 * std::min(t, hw));
+  const double hz = 0.5 * kPadDepth_m;
+  const double R = tip.radius_m;
+  const double rho = R - m;
+  const double alpha = std::asin(hw / R);
+  const double xc = t - R;  // arc centre, measured from the link end along the link
+  const double zi = hz - m;
+  RoundPad pad;
+  pad.half_angle_rad = alpha;
+  pad.margin_m = m;
+  double x_end = 0.0, y_end = 0.0;
+  for (int k = 0; k <= kArcSegments; ++k) {
+    const double a = -alpha + 2.0 * alpha * k / kArcSegments;
+    const double x = xc + rho * std::cos(a), y = rho * std::sin(a);
+    pad.points.emplace_back(x, y, zi);
+    pad.points.emplace_back(x, y, -zi);
+    if (k == 0) {
+      x_end = x;
+      y_end = std::abs(y);
+    }
+  }
+  const double x_back = std::min(m, x_end);  // back face at the link end (dilated by m)
+  for (double sy : {-1.0, 1.0}) {
+    for (double sz : {-1.0, 1.0}) pad.points.emplace_back(x_back, sy * y_end, sz * zi);
+  }
+  return pad;
 }
 
 // The distal link's collider, in Bullet's distal link frame (origin at the link's COM, x along
@@ -662,31 +728,18 @@ btCollisionShape* World::Impl::make_distal_shape(const FingerConfig& fc) {
     box->setMargin(m);  // inside the box: outer face exactly at L + t
     compound->addChildShape(planar_transform(0.5 * L + 0.5 * t, 0.0, 0.0), own(std::move(box)));
   } else {
-    // Hull points are inset by the margin, which Bullet adds outside a hull: an arc of radius
-    // R - m about the same centre dilated by m is the arc of radius R (apex at L + t).
-    const double R = tip.radius_m;
-    const double rho = R - m;
-    const double alpha = std::asin(hw / R);
-    const double xc = t - R;  // arc centre, measured from the link end along the link
-    const double zi = hz - m;
-    auto hull = std::make_unique<CompoundChild<btConvexHullShape>>();
-    double x_end = 0.0, y_end = 0.0;
-    for (int k = 0; k <= kArcSegments; ++k) {
-      const double a = -alpha + 2.0 * alpha * k / kArcSegments;
-      const double x = xc + rho * std::cos(a), y = rho * std::sin(a);
-      hull->addPoint(btVector3(x, y, zi), false);
-      hull->addPoint(btVector3(x, y, -zi), false);
-      if (k == 0) {
-        x_end = x;
-        y_end = std::abs(y);
-      }
+    RoundPad pad = round_pad(tip);
+    std::unique_ptr<btCollisionShape> hull;
+    if (!options.fast_round_pad) {  // the plain hull; RoundPadShape answers the same, faster
+      auto plain = std::make_unique<CompoundChild<btConvexHullShape>>();
+      for (const btVector3& p : pad.points) plain->addPoint(p, false);
+      plain->setMargin(pad.margin_m);  // before recalcLocalAabb, or the cached AABB keeps the 4 cm default
+      plain->recalcLocalAabb();
+      hull = std::move(plain);
+    } else {
+      hull = std::make_unique<CompoundChild<world_detail::RoundPadShape>>(std::move(pad.points), kArcSegments,
+                                                                          pad.half_angle_rad, pad.margin_m);
     }
-    const double x_back = std::min(m, x_end);  // back face at the link end (dilated by m)
-    for (double sy : {-1.0, 1.0}) {
-      for (double sz : {-1.0, 1.0}) hull->addPoint(btVector3(x_back, sy * y_end, sz * zi), false);
-    }
-    hull->setMargin(m);   // before recalcLocalAabb, or the cached AABB keeps the 4 cm default
-    hull->recalcLocalAabb();
     compound->addChildShape(planar_transform(0.5 * L, 0.0, 0.0), own(std::move(hull)));
   }
   return own(std::move(compound));
@@ -718,7 +771,7 @@ void World::Impl::build_finger(int f, const FingerConfig& fc) {
   mb.finalizeMultiDof();
   mb.setLinearDamping(0.0);  // Bullet's default is 0.04
   mb.setAngularDamping(0.0);
-  mb.setHasSelfCollision(false);
+  mb.setHasSelfCollision(!options.filter_pairs);  // the filter never pairs them anyway
   mb.setCanSleep(false);
   world->addMultiBody(F.body.get());
   for (int j = 0; j < kJoints; ++j) {
@@ -741,6 +794,11 @@ void World::Impl::build_finger(int f, const FingerConfig& fc) {
     }
     col->setActivationState(DISABLE_DEACTIVATION);
     tag(*col, body_ref(HAPTEX_BODY_FINGER_LINK, f, j));
+    if (j == kDistal) {
+      friction.add_body(col.get(), body_ref(HAPTEX_BODY_FINGER_LINK, f, j), fc.tip.friction, fc.tip.friction_kinetic);
+    } else {
+      friction.add_body(col.get(), body_ref(HAPTEX_BODY_FINGER_LINK, f, j), fc.link_friction, fc.link_friction);
+    }
     mb.getLink(j).m_collider = col.get();
     F.colliders[j] = std::move(col);
   }
@@ -751,7 +809,8 @@ void World::Impl::build_finger(int f, const FingerConfig& fc) {
   mb.forwardKinematics(world_to_local, local_origin);
   mb.updateCollisionObjectWorldTransforms(world_to_local, local_origin);
   for (int j = 0; j < kJoints; ++j) {
-    world->addCollisionObject(F.colliders[j].get(), kGroupFinger[f], kMaskFinger[f]);
+    const auto filter = collision_filter(options.filter_pairs, BodyRole::link, f, j);
+    world->addCollisionObject(F.colliders[j].get(), filter.group, filter.mask);
   }
   for (int j = 0; j < kJoints; ++j) {
     F.limits[j] = std::make_unique<btMultiBodyJointLimitConstraint>(
@@ -765,6 +824,8 @@ void World::Impl::build_finger(int f, const FingerConfig& fc) {
 // Tick callbacks. Both run inside stepSimulation, once per internal step.
 
 void World::Impl::pre_tick() {
+  solver->begin_step();
+  dispatcher->begin_step();
   for (int f = 0; f < kFingers; ++f) {
     Finger& F = fingers[f];
     for (int j = 0; j < kJoints; ++j) {
@@ -786,6 +847,7 @@ World::Impl::Tracked* World::Impl::find_tracked(std::uintptr_t id) {
 void World::Impl::post_tick() {
   ++internal_steps;
   ++substeps_this_tick;
+  if (bullet_only) return;  // step_bullet_only(): no contact-force bookkeeping
   const int nm = dispatcher->getNumManifolds();
   for (int i = 0; i < nm; ++i) {
     const btPersistentManifold* man = dispatcher->getManifoldByIndexInternal(i);
@@ -955,7 +1017,8 @@ StepReport World::Impl::check_state() const {
 
 // ------------------------------------------------------------------------------------------------
 
-World::World(const SceneConfig& scene) : impl_(std::make_unique<Impl>(scene)) {}
+World::World(const SceneConfig& scene, const WorldOptions& options)
+    : impl_(std::make_unique<Impl>(scene, options)) {}
 
 World::~World() = default;
 
@@ -985,11 +1048,49 @@ StepReport World::step(const haptex_commands& commands) {
   w.num_tracked = 0;
   for (auto& F : w.fingers) F.tau_sum.fill(0.0);
 
+  if (w.object_force_W.x != 0.0 || w.object_force_W.y != 0.0) {
+    // held over every substep: Bullet clears applied forces only at the end of stepSimulation
+    w.object->applyCentralForce(btVector3(w.object_force_W.x, w.object_force_W.y, 0.0));
+    w.object_force_W = {0.0, 0.0};
+  }
   w.world->stepSimulation(w.h + 0.5 * w.h_sub, w.substeps, w.h_sub);
 
   ++w.view.tick;
   w.fill_view();
   return w.check_state();
+}
+
+void World::step_bullet_only(const haptex_commands& commands) {
+  Impl& w = *impl_;
+  w.commands = commands;
+  w.substeps_this_tick = 0;
+  w.num_tracked = 0;
+  for (auto& F : w.fingers) F.tau_sum.fill(0.0);
+  w.bullet_only = true;
+  w.world->stepSimulation(w.h + 0.5 * w.h_sub, w.substeps, w.h_sub);
+  w.bullet_only = false;
+  ++w.view.tick;
+}
+
+void World::sync_view() {
+  Impl& w = *impl_;
+  w.num_tracked = 0;
+  w.fill_view();
+}
+
+WorldStepStats World::last_step_stats() const {
+  const Impl& w = *impl_;
+  WorldStepStats s;
+  s.broadphase_pairs = w.world->getBroadphase()->getOverlappingPairCache()->getNumOverlappingPairs();
+  s.narrowphase_pairs = w.dispatcher->narrowphase_pairs();
+  s.manifolds = w.dispatcher->getNumManifolds();
+  for (int i = 0; i < s.manifolds; ++i) s.contact_points += w.dispatcher->getManifoldByIndexInternal(i)->getNumContacts();
+  const auto& rows = w.solver->rows();
+  s.multibody_contact_rows = rows.multibody_contact;
+  s.rigid_contact_rows = rows.rigid_contact;
+  s.limit_rows = rows.multibody_non_contact;
+  s.limit_constraints = w.world->getNumMultiBodyConstraints();
+  return s;
 }
 
 haptex_vec2 World::link_point_W(int finger, int link, haptex_vec2 p_L) const {
@@ -1001,6 +1102,15 @@ haptex_vec2 World::link_point_W(int finger, int link, haptex_vec2 p_L) const {
   const btVector3 p =
       F.body->localPosToWorld(link, btVector3(p_L.x - 0.5 * F.length_m[link], p_L.y, 0.0));
   return {p.x(), p.y()};
+}
+
+void World::set_object_force_W(haptex_vec2 force_N) { impl_->object_force_W = force_N; }
+
+std::vector<World::FrictionPair> World::friction_pairs() const {
+  std::vector<FrictionPair> out;
+  for (const auto& p : impl_->friction.pairs())
+    out.push_back(FrictionPair{p.a, p.b, p.slipping, p.mu, p.tangential_speed_m_s, p.transitions});
+  return out;
 }
 
 World::OutOfPlane World::object_out_of_plane() const {
@@ -1015,5 +1125,50 @@ World::OutOfPlane World::object_out_of_plane() const {
   r.quat_y = q.y();
   return r;
 }
+
+namespace world_checks {
+
+SupportCheck round_pad_support(const TipConfig& tip, long random_directions, uint64_t seed) {
+  RoundPad pad = round_pad(tip);
+  const world_detail::RoundPadShape shape(std::move(pad.points), kArcSegments, pad.half_angle_rad, pad.margin_m);
+  SupportCheck result;
+  auto check = [&](const btVector3& d) {
+    ++result.directions;
+    const btVector3 a = shape.localGetSupportingVertexWithoutMargin(d);
+    const btVector3 b = shape.support_by_full_scan(d);
+    if (a.x() != b.x() || a.y() != b.y() || a.z() != b.z()) ++result.mismatches;
+  };
+  // Axes, their diagonals, directions nearly along z and toward the arc's ends, and zero.
+  const double tiny[] = {0.0, 1e-300, 1e-17, 1e-9, 1e-7, 1e-6, 1e-5, 1e-3};
+  for (double e : tiny) {
+    for (double sz : {-1.0, 0.0, 1.0}) {
+      for (double sx : {-1.0, 0.0, 1.0}) {
+        for (double sy : {-1.0, 0.0, 1.0}) check(btVector3(sx * e, sy * e, sz));
+      }
+      for (int k = 0; k <= 8 * kArcSegments; ++k) {  // every arc angle, and between facets
+        const double a = -kPi + 2.0 * kPi * k / (8 * kArcSegments);
+        check(btVector3(std::cos(a), std::sin(a), sz * e));
+        check(btVector3(e * std::cos(a), e * std::sin(a), sz));
+      }
+    }
+  }
+  // Random directions, isotropic and concentrated near the plane.
+  uint64_t x = seed ? seed : 1;
+  auto uniform = [&x]() {  // xorshift64*: a test-only stream, seeded by the caller
+    x ^= x >> 12;
+    x ^= x << 25;
+    x ^= x >> 27;
+    return static_cast<double>((x * 2685821657736338717ULL) >> 11) * 0x1.0p-53;
+  };
+  for (long i = 0; i < random_directions; ++i) {
+    const double a = 2.0 * kPi * uniform();
+    const double z = (uniform() - 0.5) * (i % 2 ? 2.0 : 1e-3);
+    const double scale = std::exp2(60.0 * (uniform() - 0.5));  // the direction's length is arbitrary
+    check(btVector3(scale * std::cos(a), scale * std::sin(a), scale * z));
+  }
+  return result;
+}
+
+}  // namespace world_checks
 
 }  // namespace haptex

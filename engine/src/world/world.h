@@ -15,10 +15,16 @@
 //
 // What the material values of a SceneConfig mean here:
 //  * Friction. Bullet's pair coefficient is the PRODUCT of the two bodies' values (clamped to
-//    10). Bodies carry: palm = palm.friction, object = object.friction_static (the stick-slip
-//    model comes later), finger links 0 and 1 = link_friction, the whole distal link (its
-//    capsule and its pad) = tip.friction. So pad–object μ = tip.friction × friction_static, and
-//    with the paper's 1.0 on every body every pair has μ = 1.
+//    10). Bodies carry a static and a kinetic value: palm = (palm.friction,
+//    palm.friction_kinetic), object = (friction_static, friction_kinetic), finger links 0 and 1 =
+//    link_friction for both, the whole distal link (its capsule and its pad) = (tip.friction,
+//    tip.friction_kinetic). So pad–object μs = tip.friction × friction_static and μk = the product
+//    of the kinetic values. Each pair of bodies in contact sticks or slips
+//    (stick_slip_friction.h): the solver gets μs while it sticks, μk while it slips; it slips
+//    once the friction it needs saturates at μs and sticks again once the sliding stops (relative
+//    speed below 0.1 mm/s with friction below μk·N). With the paper's 1.0 everywhere (μs = μk)
+//    every pair has μ = 1 and the model does nothing. A kinetic value above its static one (a
+//    scene built in code that lowers only `friction`) counts as the static one.
 //  * Stiffness and damping. Only the distal-link collider is soft (tip.stiffness_N_m,
 //    tip.damping_N_s_m); palm, object and links 0/1 are rigid and carry contact damping 0.
 //    Bullet combines a pair as k = 1/(1/kA + 1/kB) (a rigid body counts as 1e30) and d = dA + dB,
@@ -36,8 +42,48 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace haptex {
+
+// How the world sets Bullet up. The defaults are the tuned set-up; WorldOptions::naive() builds
+// the world the way a plain Bullet program does (every body in the default collision group
+// against every other, each finger colliding with itself, Bullet's 2 cm AABB growth, the round
+// pad as a btConvexHullShape) and is kept so that benchmarks measure the gain. Each tuning is
+// separately switchable so tests can check that it leaves the physics as it was
+// (tests/engine/world/world_setup_test.cc). Details in world/bullet_setup.h and
+// world/round_pad_shape.h.
+//
+// Joint limits are btMultiBodyJointLimitConstraint in every set-up: Bullet 3.24 adds a limit's
+// solver row only in an internal step that starts with the joint at or beyond that limit
+// (btMultiBodyJointLimitConstraint::createConstraintRows), so joints away from their limits
+// already cost no rows (last_step_stats().limit_rows). In every set-up the broadphase's
+// deterministic pair pass sorts into an array it keeps, so a steady-state step allocates nothing
+// (Bullet's own allocates once per internal step; tests/perf/allocation_test.cc).
+struct WorldOptions {
+  // Collision groups and masks: only palm–object, object–link and link–(other finger's link)
+  // pairs. Off: everything against everything, finger self-collision on.
+  bool filter_pairs = true;
+  // Broadphase AABBs grown by the largest contact-breaking threshold instead of 2 cm, and no
+  // narrowphase for pairs whose exact AABBs are apart.
+  bool cull_narrowphase = true;
+  // The round pad's hull answered analytically (same support points, bit for bit).
+  bool fast_round_pad = true;
+
+  static WorldOptions naive() { return {false, false, false}; }
+};
+
+// What Bullet did in the last internal step (for benchmarks and tests).
+struct WorldStepStats {
+  int broadphase_pairs = 0;       // pairs in Bullet's broadphase pair cache
+  int narrowphase_pairs = 0;      // of those, pairs whose collision algorithm ran
+  int manifolds = 0;              // persistent manifolds (pairs whose shapes came close)
+  int contact_points = 0;         // points in them, speculative ones included
+  int multibody_contact_rows = 0; // solver normal rows of contacts with a finger link
+  int rigid_contact_rows = 0;     // solver normal rows of rigid–rigid contacts (object–palm)
+  int limit_rows = 0;             // solver rows of joint limits
+  int limit_constraints = 0;      // joint-limit constraints in the world
+};
 
 struct StepReport {
   bool ok = true;
@@ -49,7 +95,7 @@ class World {
   // @throws ConfigError if Bullet cannot build the scene as described (for example initial joint
   // angles outside the limits). Checks at construction that the Bullet library linked is the
   // double-precision build and aborts with a clear message if not.
-  explicit World(const SceneConfig& scene);
+  explicit World(const SceneConfig& scene, const WorldOptions& options = {});
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
@@ -63,6 +109,16 @@ class World {
 
   const SceneConfig& scene() const;
 
+  // For benchmarks: one tick of Bullet alone, as step() takes it (the same torques written in
+  // every internal step, the same internal steps, solver and soft-contact sharing) but without
+  // the contact-force bookkeeping, the view and the checks. view() is not updated; sync_view()
+  // refreshes it (contact forces of ticks stepped this way read 0). The physics is bit for bit
+  // that of step() with the same commands.
+  void step_bullet_only(const haptex_commands& commands);
+  void sync_view();
+
+  WorldStepStats last_step_stats() const;
+
   // Ground truth for tests: the world-frame position of a point given in the local frame of a
   // finger link (Bullet's own link transform). Link frame: origin at the link's joint, x along
   // the link.
@@ -70,6 +126,23 @@ class World {
 
   // Number of internal Bullet steps taken since construction.
   long internal_steps() const;
+
+  // For tests and analytic plants (a block pulled through a spring, a kicked object): a force on
+  // the object's centre of mass, world frame, applied during the next step() only (all of its
+  // substeps) and then cleared.
+  void set_object_force_W(haptex_vec2 force_N);
+
+  // The contact pairs whose static and kinetic coefficients differ, as the last internal step's
+  // solve saw them (empty when every body has μs = μk).
+  struct FrictionPair {
+    haptex_body_ref a{};
+    haptex_body_ref b{};
+    bool slipping = false;
+    double mu = 0.0;                    // the coefficient the solve used
+    double tangential_speed_m_s = 0.0;  // relative tangential speed the stick/slip decision saw
+    long transitions = 0;               // stick <-> slip changes since the pair made contact
+  };
+  std::vector<FrictionPair> friction_pairs() const;
 
   // Ground truth for tests: the object's out-of-plane state, which the planar lock (linear factor
   // (1, 1, 0), angular factor (0, 0, 1)) should keep at exactly zero. quat_x/quat_y are the x and y

@@ -197,8 +197,9 @@ class TactileArraySensor : public haptex::plugin::Sensor {
 
     double true_peak = 0.0;
     for (int i = 0; i < ne; ++i) true_peak = std::max(true_peak, frame.pressure_true_Pa[i]);
-    const tac::Centroid centre = peak_fit_ ? model.peak_fit(frame.pressure_Pa) : model.centroid(frame.pressure_Pa);
-    const tac::ImageShape shape = model.shape(frame.pressure_Pa);
+    const tac::ArrayModel::Estimates est = model.estimate(frame.pressure_Pa, peak_fit_);  // one pass
+    const tac::Centroid& centre = est.centroid;
+    const tac::ImageShape& shape = est.shape;
 
     frame.finger = f;
     frame.rows = model.rows();
@@ -208,7 +209,7 @@ class TactileArraySensor : public haptex::plugin::Sensor {
     frame.centroid_u_m = centre.u_m;
     frame.centroid_v_m = centre.v_m;
     frame.true_contact_u_m = normal_force_N > 0.0 ? u_weighted / normal_force_N : kNaN;
-    frame.total_force_N = model.image_force_N(frame.pressure_Pa);
+    frame.total_force_N = est.force_N;
 
     ch[0] = frame.total_force_N;
     ch[1] = normal_force_N;

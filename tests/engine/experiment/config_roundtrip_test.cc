@@ -43,6 +43,7 @@ void expect_same(const TipConfig& a, const TipConfig& b, const std::string& what
   EXPECT_EQ(a.stiffness_N_m, b.stiffness_N_m);
   EXPECT_EQ(a.damping_N_s_m, b.damping_N_s_m);
   EXPECT_EQ(a.friction, b.friction);
+  EXPECT_EQ(a.friction_kinetic, b.friction_kinetic);
 }
 
 void expect_same(const FingerConfig& a, const FingerConfig& b, const std::string& what) {
@@ -110,6 +111,7 @@ void expect_same(const ExperimentConfig& a, const ExperimentConfig& b) {
   EXPECT_EQ(pa.thickness_m, pb.thickness_m);
   EXPECT_EQ(pa.top_y_m, pb.top_y_m);
   EXPECT_EQ(pa.friction, pb.friction);
+  EXPECT_EQ(pa.friction_kinetic, pb.friction_kinetic);
   expect_same(a.scene.hand.left, b.scene.hand.left, "hand.left");
   expect_same(a.scene.hand.right, b.scene.hand.right, "hand.right");
   expect_same(a.scene.object, b.scene.object);
@@ -192,6 +194,7 @@ TEST(ExperimentKeys, EveryKeyIsRead) {
   EXPECT_EQ(palm.thickness_m, 0.02);
   EXPECT_EQ(palm.top_y_m, -0.001);
   EXPECT_EQ(palm.friction, 0.7);
+  EXPECT_EQ(palm.friction_kinetic, 0.55);
 
   const FingerConfig& l = c.scene.hand.left;
   EXPECT_EQ(l.base_W.x_m, -0.051);
@@ -212,6 +215,7 @@ TEST(ExperimentKeys, EveryKeyIsRead) {
   EXPECT_EQ(l.tip.stiffness_N_m, 2000.0);
   EXPECT_EQ(l.tip.damping_N_s_m, 6.0);
   EXPECT_EQ(l.tip.friction, 0.8);
+  EXPECT_EQ(l.tip.friction_kinetic, 0.65);
 
   const FingerConfig& r = c.scene.hand.right;
   EXPECT_EQ(r.base_W.x_m, 0.052);
@@ -232,6 +236,7 @@ TEST(ExperimentKeys, EveryKeyIsRead) {
   EXPECT_EQ(r.tip.stiffness_N_m, 3000.0);
   EXPECT_EQ(r.tip.damping_N_s_m, 7.0);
   EXPECT_EQ(r.tip.friction, 0.75);
+  EXPECT_EQ(r.tip.friction_kinetic, 0.7);
 
   const ObjectConfig& o = c.scene.object;
   EXPECT_EQ(o.name, "ridged_disc");
@@ -262,11 +267,11 @@ TEST(ExperimentKeys, EveryKeyIsRead) {
   ASSERT_EQ(c.controller.params.size(), 3u);
   EXPECT_EQ(c.controller.params.at("normal_force_N").value, "0.35");
   EXPECT_TRUE(c.controller.params.at("normal_force_N").is_scalar);
-  EXPECT_EQ(c.controller.params.at("normal_force_N").location.str(), kData + "every_key.yaml:67:5");
+  EXPECT_EQ(c.controller.params.at("normal_force_N").location.str(), kData + "every_key.yaml:70:5");
   EXPECT_EQ(c.controller.params.at("mode").value, "slow");
   EXPECT_FALSE(c.controller.params.at("gains").is_scalar);
   EXPECT_EQ(c.controller.params.at("gains").value, "[1, 2]");
-  EXPECT_EQ(c.controller.location.str(), kData + "every_key.yaml:65:11");
+  EXPECT_EQ(c.controller.location.str(), kData + "every_key.yaml:68:11");
   EXPECT_EQ(c.output.timeseries_every_ticks, 10);
 }
 
@@ -393,6 +398,60 @@ TEST(ResolvedYaml, ParamsAreWrittenAsGiven) {
   EXPECT_THAT(text, HasSubstr("    normal_force_N: 0.30\n"));
   EXPECT_THAT(text, HasSubstr("    label: \"a: b\"\n"));
   expect_round_trip(config);
+}
+
+// add_declared_params(): every declared parameter of the controller, the sensors and (with
+// exploration) the planner is written, given ones as written and the others as their defaults;
+// the resolved text loads back and, completed again, is the same text (validate -> resolved ->
+// validate). The declarations here stand in for the plugin host's.
+TEST(ResolvedYaml, DeclaredParamsAreAllWrittenAndRoundTrip) {
+  const DeclaredParams declared = [](const PluginChoice& c, haptex_plugin_kind kind) {
+    std::vector<std::pair<std::string, std::string>> out;
+    auto param = [&](const std::string& name, const std::string& fallback) {
+      out.emplace_back(name, c.params.count(name) ? c.params.at(name).value : fallback);
+    };
+    if (kind == HAPTEX_KIND_CONTROLLER) {
+      param("normal_force_N", "0.3");
+      param("gain_N_m", "30");
+    } else if (kind == HAPTEX_KIND_SENSOR && c.name == "haptex.sensor.tactile_array") {
+      param("rows", "8");
+      param("noise_Pa", "200");
+      param("fingers", "both");
+    } else if (kind == HAPTEX_KIND_SENSOR) {
+      param("noise_N", "0.02");
+      param("bandwidth_Hz", "200");
+    } else if (kind == HAPTEX_KIND_PLANNER) {
+      param("regions", "4");
+    }
+    return out;
+  };
+  ExperimentConfig config = load_experiment_from_string(
+      "seed: 1\ncontroller:\n  params: {normal_force_N: 0.30}\nsensors:\n"
+      "  - {plugin: haptex.sensor.tactile_array, params: {fingers: right}}\n"
+      "  - plugin: haptex.sensor.fingertip_force\nexploration: {enabled: true}\n",
+      "x.yaml");
+  add_declared_params(config, declared);
+  EXPECT_EQ(config.controller.params.at("normal_force_N").value, "0.30");  // as given
+  EXPECT_EQ(config.controller.params.at("gain_N_m").value, "30");
+  EXPECT_EQ(config.sensors[0].params.at("fingers").value, "right");
+  EXPECT_EQ(config.sensors[0].params.at("noise_Pa").value, "200");
+  EXPECT_EQ(config.sensors[1].params.size(), 2u);
+  EXPECT_EQ(config.exploration.planner.params.at("regions").value, "4");
+  const std::string text = resolved_yaml(config);
+  EXPECT_THAT(text, HasSubstr("    gain_N_m: 30\n    normal_force_N: 0.30\n"));  // by name
+  EXPECT_THAT(text, HasSubstr("  - plugin: haptex.sensor.tactile_array\n    params:\n      fingers: right\n"
+                              "      noise_Pa: 200\n      rows: 8\n"));
+  EXPECT_THAT(text, HasSubstr("  - plugin: haptex.sensor.fingertip_force\n    params:\n      bandwidth_Hz: 200\n"
+                              "      noise_N: 0.02\n"));
+  ExperimentConfig again = load_experiment_from_string(text, "resolved.yaml");
+  add_declared_params(again, declared);
+  EXPECT_EQ(resolved_yaml(again), text);
+
+  // a disabled exploration section gets no planner params (its section stays unwritten)
+  ExperimentConfig plain = load_experiment_from_string("seed: 1\n", "x.yaml");
+  add_declared_params(plain, declared);
+  EXPECT_TRUE(plain.exploration.planner.params.empty());
+  EXPECT_THAT(resolved_yaml(plain), Not(HasSubstr("exploration:")));
 }
 
 TEST(ResolvedYaml, EmptyProvenanceIsAnEmptyMapping) {

@@ -51,7 +51,7 @@ TEST(ExperimentErrors, UnknownKeyHasDidYouMeanAndExactLocation) {
 TEST(ExperimentErrors, UnknownKeyInFlowMappingAndNoSuggestionWhenNothingIsClose) {
   EXPECT_THAT(problems("seed: 1\nhand: {left: {tip: {colour: red}}}\n"),
               ElementsAre("x.yaml:2:21: hand.left.tip.colour: unknown key; allowed keys: shape, "
-                          "radius_m, half_width_m, thickness_m, stiffness_N_m, damping_N_s_m, friction"));
+                          "radius_m, half_width_m, thickness_m, stiffness_N_m, damping_N_s_m, friction, friction_kinetic"));
 }
 
 TEST(ExperimentErrors, UnknownTopLevelKey) {
@@ -212,6 +212,38 @@ TEST(ExperimentErrors, FrictionAndTipConstraints) {
                           "allowed friction_kinetic <= friction_static"));
   // a flat tip ignores its radius (but the radius must still be in its range)
   EXPECT_THAT(problems("seed: 1\nhand: {left: {tip: {radius_m: 0.005}}}\n"), ElementsAre());
+}
+
+TEST(ExperimentErrors, KineticFrictionOfTipsAndPalmIsAtMostTheStatic) {
+  EXPECT_THAT(problems("seed: 1\nhand:\n  palm: {friction: 0.5, friction_kinetic: 0.6}\n"
+                       "  left: {tip: {friction: 0.8, friction_kinetic: 0.9}}\n"
+                       "  right: {tip: {friction_kinetic: 11}}\n"),
+              ElementsAre("x.yaml:3:43: hand.palm.friction_kinetic: 0.6 is greater than friction = 0.5; "
+                          "allowed friction_kinetic <= friction",
+                          "x.yaml:4:49: hand.left.tip.friction_kinetic: 0.9 is greater than friction = 0.8; "
+                          "allowed friction_kinetic <= friction",
+                          "x.yaml:5:35: hand.right.tip.friction_kinetic: 11 is out of range; allowed [0, 10]",
+                          "x.yaml:5:35: hand.right.tip.friction_kinetic: 11 is greater than friction = 1; "
+                          "allowed friction_kinetic <= friction"));
+}
+
+// A kinetic coefficient that no layer gives equals the static one, whatever that is (so lowering
+// `friction` alone is valid); a given one is kept, from the file or from --set.
+TEST(ExperimentLoader, KineticFrictionFollowsTheStaticUnlessGiven) {
+  const ExperimentConfig a = load_experiment_from_string(
+      "seed: 1\nhand: {palm: {friction: 0.4}, left: {tip: {friction: 0.3}}}\nobject: {friction_static: 0.6}\n",
+      "x.yaml", {"hand.right.tip.friction=0.7"});
+  EXPECT_EQ(a.scene.hand.palm.friction_kinetic, 0.4);
+  EXPECT_EQ(a.scene.hand.left.tip.friction_kinetic, 0.3);
+  EXPECT_EQ(a.scene.hand.right.tip.friction_kinetic, 0.7);
+  EXPECT_EQ(a.scene.object.friction_kinetic, 0.6);
+  const ExperimentConfig b = load_experiment_from_string(
+      "seed: 1\nhand: {left: {tip: {friction: 0.9, friction_kinetic: 0.5}}}\n", "x.yaml",
+      {"object.friction_kinetic=0.7"});
+  EXPECT_EQ(b.scene.hand.left.tip.friction_kinetic, 0.5);
+  EXPECT_EQ(b.scene.hand.right.tip.friction_kinetic, 1.0);
+  EXPECT_EQ(b.scene.object.friction_static, 1.0);
+  EXPECT_EQ(b.scene.object.friction_kinetic, 0.7);
 }
 
 TEST(ExperimentErrors, ShapeConstraints) {

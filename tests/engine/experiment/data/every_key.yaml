@@ -9,7 +9,8 @@ world:
   gravity_m_s2: [0.5, -9.7]
   solver_iterations: 50
 hand:
-  palm: {enabled: false, width_m: 0.09, thickness_m: 0.02, top_y_m: -0.001, friction: 0.7}
+  palm: {enabled: false, width_m: 0.09, thickness_m: 0.02, top_y_m: -0.001, friction: 0.7,
+         friction_kinetic: 0.55}
   left:
     base_W: {x_m: -0.051, y_m: 0.002, theta_deg: 88.5}
     link_lengths_m: [0.046, 0.036, 0.026]
@@ -28,6 +29,7 @@ hand:
       stiffness_N_m: 2000
       damping_N_s_m: 6
       friction: 0.8
+      friction_kinetic: 0.65
   right:
     base_W: {x_m: 0.052, y_m: 0.003, theta_deg: 91.5}
     link_lengths_m: [0.047, 0.037, 0.027]
@@ -46,6 +48,7 @@ hand:
       stiffness_N_m: 3000
       damping_N_s_m: 7
       friction: 0.75
+      friction_kinetic: 0.7
 object:
   name: ridged_disc
   shape: disc
