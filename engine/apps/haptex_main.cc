@@ -113,14 +113,11 @@ int cmd_report(const ReportOptions& o) {
 int cmd_validate(const std::string& path, const std::vector<std::string>& sets) {
   ExperimentConfig config = load_experiment(path, sets);
   const PluginRegistry registry = PluginRegistry::discover(PluginSearchPath::standard());
-  const DiscoveredPlugin& plugin = registry.require(config.controller, HAPTEX_KIND_CONTROLLER);
-  const ResolvedParams params = ResolvedParams::resolve(*plugin.descriptor, config.controller);
-  for (const auto& [name, text] : params.as_text())
-    if (!config.controller.params.count(name)) config.controller.params[name] = RawParam{text, true, {}};
-  for (const PluginChoice& sensor : config.sensors) {  // names and parameters of every sensor too
-    const DiscoveredPlugin& sensor_plugin = registry.require(sensor, HAPTEX_KIND_SENSOR);
-    ResolvedParams::resolve(*sensor_plugin.descriptor, sensor);
-  }
+  // every plugin (controller, sensors, planner) must exist and take its parameters; the resolved
+  // config lists each declared parameter with its value
+  add_declared_params(config, [&](const PluginChoice& c, haptex_plugin_kind k) {
+    return ResolvedParams::resolve(*registry.require(c, k).descriptor, c).as_text();
+  });
   std::cout << resolved_yaml(config, {{"haptex_version", haptex_version()}});
   std::fprintf(stderr, "haptex validate: %s is valid\n", path.c_str());
   return kExitOk;

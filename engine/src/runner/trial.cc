@@ -116,10 +116,9 @@ TrialSummary run_trial(const ExperimentConfig& config, const PluginRegistry& reg
         {"controller_plugin_library", controller_plugin.library_path},
     };
     ExperimentConfig resolved = config;
-    for (const auto& [name, text] : controller_params.as_text()) {
-      if (!resolved.controller.params.count(name))
-        resolved.controller.params[name] = RawParam{text, true, {}};
-    }
+    add_declared_params(resolved, [&](const PluginChoice& c, haptex_plugin_kind k) {
+      return ResolvedParams::resolve(*registry.require(c, k).descriptor, c).as_text();
+    });
     if (write) write_file_atomically(dir + "/config.resolved.yaml", resolved_yaml(resolved, provenance));
   }
 
