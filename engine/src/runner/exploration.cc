@@ -48,6 +48,9 @@ constexpr double kGoalSettle_s = 0.15;
 constexpr double kAcquireSettle_s = 0.05;
 // ... or at the latest this long after the trial start, touching or not.
 constexpr double kAcquireTimeout_s = 0.5;
+// Grasp margins are evaluated every this many ticks (5 ms at 1 kHz: well inside the time a
+// grasp takes to change; phases last hundreds of ticks).
+constexpr long kMarginEveryTicks = 5;
 // A grasp whose required contact is missing gets this margin (certainly lost, finite for JSON).
 const double kNoGraspMargin_rad = -kPi / 2;
 const char* kFingerNames[2] = {"left", "right"};
@@ -535,6 +538,7 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
   uint64_t phase_index = 0;
   bool need_plan = true;
   bool acquired = false;
+  std::array<double, 3> margins_now{kNoGraspMargin_rad, kNoGraspMargin_rad, kNoGraspMargin_rad};  // hold, next, bypass
   double both_touching_s = 0.0;
   Vec2 home_centre{};  // phase 1 brings the object back to where the grasp was made
   // where the first grasp touched the object (world angles about the model centre): a moving
@@ -626,11 +630,18 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
     // During a phase's start-up the measured push still holds the previous phase's forces being
     // ramped out: the holding grasp is judged with the nominal push until the start-up is over.
     const bool in_startup = view.time_s - phase_start_time < ex.startup_duration_s;
-    m.hold_margin_rad = x.grasp_margin(phase_now, !in_startup);
     const ExplorationPhase next = PhaseMachine::nominal_next(phase_now, machine.config().direction);
     const ExplorationPhase bypass = PhaseMachine::bypass_target(phase_now, machine.config().direction);
-    m.next_grasp_margin_rad = x.grasp_margin(next, false);
-    m.bypass_grasp_margin_rad = x.grasp_margin(bypass, false);
+    // The three friction-margin LPs are half the cost of a tick: they run at the rate the phase
+    // machine needs (every kMarginEveryTicks ticks, and on a phase's first tick), not every tick.
+    if (need_plan || tick % kMarginEveryTicks == 0) {
+      margins_now[0] = x.grasp_margin(phase_now, !in_startup);
+      margins_now[1] = x.grasp_margin(next, false);
+      margins_now[2] = x.grasp_margin(bypass, false);
+    }
+    m.hold_margin_rad = margins_now[0];
+    m.next_grasp_margin_rad = margins_now[1];
+    m.bypass_grasp_margin_rad = margins_now[2];
     const double t_in_phase = view.time_s - phase_start_time;
     if (phase_now == ExplorationPhase::phase1) {
       const double planned_end = ex.startup_duration_s + std::abs(plan.object_rotation_rad) /

@@ -18,7 +18,8 @@ namespace haptex::world_detail {
 // Never paired in the tuned world: the palm and the finger links (the fingers are mounted at the
 // palm and their bases overlap it all the time; no controller presses a link into the palm on
 // purpose, and nothing measured depends on it) and the links of one finger (their capsules
-// overlap at every joint; the real joints keep them apart).
+// overlap at every joint). A finger curled far enough can put its distal link on its own proximal
+// link; like the world before this filter, the model lets it pass through itself.
 struct CollisionFilter {
   int group = 0;
   int mask = 0;
@@ -42,7 +43,10 @@ CollisionFilter collision_filter(bool filtered, BodyRole role, int finger = 0, i
 // getContactBreakingThreshold, so g = the largest of those bounds b), and AABBs grown by g each
 // overlap whenever the shapes are closer than 2g. A skipped pair whose manifold still holds points
 // (the bodies jumped apart in one step) is run anyway, so Bullet drops those points itself.
-// Nothing else changes: the pairs, their algorithms and manifolds live exactly as long as before.
+// What can change: a pair's collision algorithm and manifold are made when its exact AABBs first
+// overlap instead of its tree leaves, so Bullet's manifold list may be in another order, which
+// orders the solver's rows (the last bits of results when several pairs touch at once). In every
+// scene of tests/engine/world/world_setup_test.cc the trajectories stayed bit-identical.
 double aabb_growth_m(const btCollisionWorld& world);
 
 // btCollisionWorld::updateAabbs with `growth_m` in place of Bullet's 2 cm.
