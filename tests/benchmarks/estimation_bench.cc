@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "estimation/curvature_fit.h"
+#include "estimation/object_estimators.h"
 
 namespace haptex::estimation {
 namespace {
@@ -138,5 +139,47 @@ BENCHMARK(BM_ProfileFit40mm)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace haptex::estimation
+
+// One estimator update over the paper ball's exploration as the object model hands it over:
+// 40 still segments of 3 mm (13 samples each, flat pad, σ_p 50 µm, σ_ψ 0.2°) around the ball.
+// Local profile fits on every path, the features, the circle and the friction fit, uncached (the
+// plugins cache finished paths, so a running update costs a fraction of this).
+static void BM_EstimatorUpdateBall(benchmark::State& state) {
+  using namespace haptex::estimation;
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> z(0.0, 1.0);
+  std::vector<ContactObservation> obs;
+  const double R = 0.023;
+  for (int seg = 0; seg < 40; ++seg) {
+    const double a0 = seg * 2 * haptex::kPi / 40;
+    for (int k = 0; k < 13; ++k) {
+      const double a = a0 + k * 0.25e-3 / R;
+      ContactObservation o;
+      o.time_s = static_cast<double>(obs.size()) * 1e-3;
+      o.phase = 2;
+      o.segment = seg;
+      o.moving = true;
+      o.p_O = {R * std::cos(a) + 50e-6 * z(rng), R * std::sin(a) + 50e-6 * z(rng)};
+      const double psi = a + 0.2 * haptex::kPi / 180 * z(rng);
+      o.n_O = {std::cos(psi), std::sin(psi)};
+      o.tip_angle_O_rad = psi + haptex::kPi;
+      o.s_m = R * a;
+      o.position_sigma_m = 50e-6;
+      o.normal_sigma_rad = 0.2 * haptex::kPi / 180;
+      obs.push_back(o);
+    }
+  }
+  for (auto _ : state) {
+    const std::vector<Path> paths = split_paths(obs);
+    const std::vector<CurvaturePoint> k = local_curvature(obs, paths, LocalCurvatureOptions{});
+    const std::vector<DetectedFeature> f = detect_features(obs, paths, k, FeatureOptions{});
+    CircleOptions co;
+    co.arc.max_curvature_sigma_1_m = 1e9;
+    const CircleEstimate c = estimate_circle(obs, paths, {}, co);
+    benchmark::DoNotOptimize(c.curvature_1_m.value);
+    benchmark::DoNotOptimize(f.size());
+  }
+}
+BENCHMARK(BM_EstimatorUpdateBall)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

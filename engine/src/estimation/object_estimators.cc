@@ -3,8 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <numeric>
 
 #include "estimation/cost_functions.h"
@@ -405,11 +403,26 @@ void corroborate(const std::vector<ContactObservation>& obs, int finger, double 
     sharp[f] = median(a);
     trans[f] = median(b);
   }
+  // a pivot: consecutive samples of one finger where the normal turns by > 10° while the contact
+  // moves < 0.5 mm (a fingertip rolling over a corner)
+  const ContactObservation* pivot_start[2] = {nullptr, nullptr};
   for (const ContactObservation& o : obs) {
     if (finger >= 0 && (o.finger & 1) != finger) continue;
     const double a = std::atan2(o.p_O.y, o.p_O.x);
-    if (std::remainder(a - a0, 2 * kPi) < 0 || std::remainder(a1 - a, 2 * kPi) < 0) continue;
     const int f = o.finger & 1;
+    if (std::remainder(a - a0, 2 * kPi) < 0 || std::remainder(a1 - a, 2 * kPi) < 0) {
+      pivot_start[f] = nullptr;
+      continue;
+    }
+    if (!bridged(o, 1e-3)) {
+      const ContactObservation* p0 = pivot_start[f];
+      if (!p0 || norm(sub(o.p_O, p0->p_O)) > 0.5e-3) {
+        pivot_start[f] = &o;
+      } else if (std::abs(std::remainder(std::atan2(o.n_O.y, o.n_O.x) - std::atan2(p0->n_O.y, p0->n_O.x), 2 * kPi)) >
+                 10.0 * kPi / 180.0) {
+        fe.evidence_kinematic = true;
+      }
+    }
     if (o.tactile_peaks >= 2 || (std::isfinite(sharp[f]) && o.tactile_peak_fraction > 1.25 * sharp[f]))
       fe.evidence_tactile = true;
     if (std::isfinite(o.force_transient_N) &&
@@ -475,12 +488,6 @@ std::vector<DetectedFeature> detect_by_height(const std::vector<ContactObservati
     if (std::isfinite(x)) absdev.push_back(std::abs(x));
   const double scatter = 1.4826 * median(absdev);
   const double threshold = std::max(options.min_height_m, options.height_sigmas * (std::isfinite(scatter) ? scatter : 0.0));
-  if (std::getenv("HAPTEX_DEBUG_HEIGHT")) {
-    std::fprintf(stderr, "height: R %.5f bins %d half %d scatter %.2e threshold %.2e\n", R, n, half, scatter, threshold);
-    for (int b = 0; b < n; ++b)
-      if (std::isfinite(e[static_cast<size_t>(b)]) && std::abs(e[static_cast<size_t>(b)]) > 0.2e-3)
-        std::fprintf(stderr, "  bin %d angle %.1f r %.5f e %.2e\n", b, (-kPi + (b + 0.5) * bin) * 180 / kPi, r[static_cast<size_t>(b)], e[static_cast<size_t>(b)]);
-  }
   auto flagged = [&](int b) { return std::isfinite(e[static_cast<size_t>(b)]) && std::abs(e[static_cast<size_t>(b)]) > threshold; };
   // groups of flagged bins (gaps of one unobserved or unflagged bin allowed), not wrapping
   for (int b = 0; b < n; ++b) {
@@ -536,8 +543,20 @@ std::vector<DetectedFeature> detect_by_height(const std::vector<ContactObservati
     }
     fe.s_begin_m = fe.s_m - 0.5 * (last - b + 1) * bin * R;
     fe.s_end_m = fe.s_m + 0.5 * (last - b + 1) * bin * R;
-    const double margin = std::max(3e-3, options.merge_gap_m) / R;
+    // corroboration within reach: a round fingertip of radius r_f bridges a step of height h over
+    // about sqrt(2 r_f h) beside it (capped for flat tips)
+    double r_f = 0.0;
+    for (const size_t i : use)
+      if (obs[i].tip_curvature_1_m > 0) r_f = std::max(r_f, 1.0 / obs[i].tip_curvature_1_m);
+    const double reach = std::clamp(std::sqrt(2.0 * (r_f > 0 ? r_f : 0.025) * std::abs(peak)), options.merge_gap_m, 15e-3);
+    const double margin = reach / R;
     corroborate(obs, -1, -kPi + b * bin - margin, -kPi + (last + 1) * bin + margin, fe);
+    // narrower than min_width_m (at least two bins) it must show the kinematic signature of a
+    // sharp place (bridging, a pivot): one bin standing out is otherwise noise
+    if (fe.width_m < std::max(options.min_width_m, 1.5 * bin * R) && !fe.evidence_kinematic) {
+      b = last;
+      continue;
+    }
     if (std::abs(fe.net_turning_rad) > options.corner_turning_rad) {
       fe.kind = FeatureKind::corner;
       fe.convexity = fe.net_turning_rad > 0 ? FeatureConvexity::convex : FeatureConvexity::concave;

@@ -205,7 +205,7 @@ struct FeatureOptions {
   // contour stands out of it by more than max(min_height_m, height_sigmas · the robust scatter).
   bool height_detector = true;
   double height_bin_m = 0.5e-3;
-  double min_height_m = 0.5e-3;
+  double min_height_m = 0.8e-3;      // well above the pads' indentation and the contour's scatter [A]
   double height_sigmas = 6.0;
 };
 

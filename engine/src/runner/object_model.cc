@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <numeric>
 
@@ -62,6 +63,12 @@ haptex_pose2 inverse(const haptex_pose2& X) {
 
 // ============================================================================== tick sampling
 
+const haptex_tactile_frame* tactile_frame_of(const haptex_sensor_output& output, int finger) {
+  for (int i = 0; i < std::clamp(output.num_tactile, 0, HAPTEX_NUM_FINGERS); ++i)
+    if (output.tactile[i].finger == finger) return &output.tactile[i];
+  return nullptr;
+}
+
 int tactile_peak_count(const haptex_tactile_frame& frame, double threshold_fraction,
                        double dip_fraction) {
   const int rows = std::clamp(frame.rows, 0, 16), cols = std::clamp(frame.cols, 0, 16);
@@ -92,6 +99,9 @@ int tactile_peak_count(const haptex_tactile_frame& frame, double threshold_fract
 }
 
 namespace {
+
+// Contact points of one pad whose normals differ by more than this touch two different surfaces.
+constexpr double kBridgeNormalTurn_rad = 10.0 * kPi / 180.0;
 
 // Sharpness and spread of a measured image (elements above 5 % of the peak, weights p − T).
 void tactile_shape(const haptex_tactile_frame& frame, double& peak_fraction, double& spread_m) {
@@ -189,7 +199,9 @@ TickSample make_tick_sample(const haptex_world_view& view, const haptex_task& ta
         if ((!b_obj && b.body_b.kind != HAPTEX_BODY_OBJECT) || ob.kind != HAPTEX_BODY_FINGER_LINK ||
             ob.finger != f || ob.link != HAPTEX_JOINTS_PER_FINGER - 1 || b.normal_force_N <= 0.0)
           continue;
-        spread = std::max(spread, norm(sub(pa, to_vec(b_obj ? b.p_W_on_a : b.p_W_on_b))));
+        // two places of differently oriented surface (a flat patch's points share one normal)
+        const double turn = std::acos(std::clamp(dot(to_vec(a.n_W), to_vec(b.n_W)) * (a_obj == b_obj ? 1.0 : -1.0), -1.0, 1.0));
+        if (turn > kBridgeNormalTurn_rad) spread = std::max(spread, norm(sub(pa, to_vec(b_obj ? b.p_W_on_a : b.p_W_on_b))));
       }
     }
     tf.contact_spread_m = spread;
@@ -217,6 +229,8 @@ constexpr uint64_t kEstimatorStream = 3;       // controller 1, planner 2, senso
 // A still segment ends when the object turned this much while held: its samples must share one
 // pose for the segment's fits to be free of the pose estimate.
 constexpr double kSegmentTurn_rad = 0.5 * kPi / 180.0;
+// A holding pad using this much of the friction cone (|f_t| / μ f_n) is taken to slide.
+constexpr double kSlipFrictionUse = 0.9;
 
 const char* kind_name(int kind) {
   switch (kind) {
@@ -295,6 +309,8 @@ struct ObjectModelBuilder::Impl {
   std::string estimator_name = "none", estimator_version;
   double initial_radius_m = 0.023;
   std::array<double, 2> tip_mu_k{1.0, 1.0};
+  std::array<double, 2> pad_stiffness_N_m{0.0, 0.0};
+  double friction_mu = 1.0;  // the friction the planner assumes (exploration.planner_mu)
   double object_mu_k = 1.0;
   std::unique_ptr<Rng> rng;
 
@@ -329,6 +345,17 @@ struct ObjectModelBuilder::Impl {
   std::vector<double> contour_s;
   double perimeter_m = kNaN;
   double coverage = 0.0;
+
+  // where and when each reported feature was first reported (for scoring at first sighting)
+  struct Sighting {
+    int kind = 0;
+    Vec2 p_O{};
+    double time_s = 0.0;
+    haptex_pose2 X_WO_b{};
+  };
+  std::vector<Sighting> sightings;
+  std::vector<std::pair<double, haptex_pose2>> truth_history;  // scoring only
+  double now_s = 0.0;
 
   std::unique_ptr<haptex_estimator_output> out = std::make_unique<haptex_estimator_output>();
   bool have_output = false;
@@ -462,6 +489,12 @@ struct ObjectModelBuilder::Impl {
     r.num_features = std::clamp(r.num_features, 0, HAPTEX_MAX_FEATURES);
     have_output = true;
     last_message = bounded_text(r.message, sizeof(r.message));
+    for (int i = 0; i < r.num_features; ++i) {
+      const Vec2 p = to_vec(r.features[i].p_O);
+      bool known = false;
+      for (const Sighting& sg : sightings) known = known || (sg.kind == r.features[i].kind && norm(sub(sg.p_O, p)) < 1e-6);
+      if (!known) sightings.push_back({r.features[i].kind, p, now_s, X_WO_b});
+    }
     return {};
   }
 
@@ -497,6 +530,8 @@ struct ObjectModelBuilder::Impl {
         p_W = add(o_T, scale(y_T, on_tip));
         n_W = scale(x_T, -1.0);
       }
+      if (o.correct_pad_indentation && pad_stiffness_N_m[static_cast<size_t>(f)] > 0)
+        p_W = add(p_W, scale(n_W, tf.normal_N / pad_stiffness_N_m[static_cast<size_t>(f)]));
     } else if (round) {
       const Vec2 d = sub(p_W, sub(o_T, scale(x_T, r_f)));
       on_tip = r_f * std::atan2(dot(d, y_T), dot(d, x_T));
@@ -620,7 +655,9 @@ struct ObjectModelBuilder::Impl {
       double theta = 0.0, u = 0.0, kf = 0.0;
       if (c < 2) {
         const TickFinger& tf = t.fingers[static_cast<size_t>(c)];
-        touching = tf.touching && tf.is_holding && finite(tf.p_WC_W);
+        // a holding pad at the edge of its friction cone may be sliding: its rolling says nothing
+        const bool sliding = std::abs(tf.tangential_N) >= kSlipFrictionUse * friction_mu * tf.normal_N;
+        touching = tf.touching && tf.is_holding && finite(tf.p_WC_W) && !sliding;
         if (touching) {
           round = tf.tip_shape == HAPTEX_TIP_ROUND && tf.tip_radius_m > 0;
           theta = tf.X_WT.theta_rad;
@@ -713,8 +750,8 @@ struct ObjectModelBuilder::Impl {
       pm.radius_m = r.radius_m;
       pm.radius_sigma_m = r.radius_sigma_m;
       pm.message = "the estimated circle (" + last_message + ")";
-    } else if (std::isfinite(pm.support_distance_m) && have_output && r.usable) {
-      pm.from_data = true;  // not round: the observed distance to the surface at the query
+    } else if (std::isfinite(pm.support_distance_m)) {
+      pm.from_data = true;  // not (yet) a circle: the observed distance to the surface at the query
       pm.radius_m = pm.support_distance_m;
       pm.message = "not a circle: the observed surface's distance at the planned contact";
     } else {
@@ -752,6 +789,8 @@ ObjectModelBuilder::ObjectModelBuilder(const ExperimentConfig& config, PluginIns
   m.initial_radius_m = config.exploration.object_model.radius_m;
   m.tip_mu_k = {config.scene.hand.left.tip.friction_kinetic, config.scene.hand.right.tip.friction_kinetic};
   m.object_mu_k = config.scene.object.friction_kinetic;
+  m.pad_stiffness_N_m = {config.scene.hand.left.tip.stiffness_N_m, config.scene.hand.right.tip.stiffness_N_m};
+  m.friction_mu = config.exploration.planner_mu;
   m.rng = std::make_unique<Rng>(Rng(config.seed).fork(kEstimatorStream));
   m.samples.reserve(options.reserve_samples);
 }
@@ -765,6 +804,7 @@ std::string ObjectModelBuilder::add_tick(const TickSample& t) {
     error = m.run_estimator(HAPTEX_ESTIMATE_UPDATE);
   m.phase_seen = true;
   m.last_phase_index = t.phase_index;
+  m.now_s = t.time_s;
   // the frame (see the header): rotation from the holding contacts' rolling, position from the
   // contacts (the palm and the holders while the palm holds, else the runner's estimate)
   const bool held = (t.phase == HAPTEX_TASK_PHASE2 || t.phase == HAPTEX_TASK_PHASE3) && t.palm_holds &&
@@ -810,6 +850,11 @@ std::string ObjectModelBuilder::finish() {
 PlannerModel ObjectModelBuilder::model_for_planner() const { return impl_->planner_model(nullptr); }
 PlannerModel ObjectModelBuilder::model_for_planner(Vec2 p_W_query) const {
   return impl_->planner_model(&p_W_query);
+}
+
+void ObjectModelBuilder::record_truth_for_scoring(double time_s, const haptex_pose2& X_WO_true) {
+  auto& h = impl_->truth_history;
+  if (h.empty() || time_s >= h.back().first + 0.01) h.push_back({time_s, X_WO_true});
 }
 
 haptex_pose2 ObjectModelBuilder::frame_W() const { return impl_->X_WO_b; }
@@ -940,6 +985,65 @@ json ObjectModelBuilder::scores(const ObjectConfig& truth, const haptex_pose2& X
                     {"note", "the best rigid alignment of the contour to the truth, relative to the "
                              "final-pose mapping (on a circle the rotation is not observable)"}};
 
+  // features: greedy matching by distance within max(2 mm, width/2), per convexity; `to_true`
+  // maps output feature i into the true object frame
+  auto score_features = [&](const std::function<Vec2(int)>& to_true) {
+    struct Det { Vec2 p; bool convex; std::string type; double height, width; };
+    std::vector<Det> dets;
+    if (m.have_output)
+      for (int i = 0; i < r.num_features; ++i) {
+        const haptex_feature& f = r.features[i];
+        dets.push_back({to_true(i), f.convexity != HAPTEX_FEATURE_CONCAVE, kind_name(f.kind), f.height_m, f.width_m});
+      }
+    struct Pair { double d; size_t t, k; };
+    std::vector<Pair> pairs;
+    for (size_t t = 0; t < items.size(); ++t)
+      for (size_t k = 0; k < dets.size(); ++k) {
+        const double d = norm(sub(items[t].p_O, dets[k].p));
+        if (items[t].convex == dets[k].convex && d <= std::max(2e-3, 0.5 * items[t].width_m)) pairs.push_back({d, t, k});
+      }
+    std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.d < b.d; });
+    std::vector<int> truth_match(items.size(), -1), det_match(dets.size(), -1);
+    for (const Pair& p : pairs)
+      if (truth_match[p.t] < 0 && det_match[p.k] < 0) {
+        truth_match[p.t] = static_cast<int>(p.k);
+        det_match[p.k] = static_cast<int>(p.t);
+      }
+    json per = json::object(), matched = json::array();
+    for (const bool convex : {true, false}) {
+      int d_all = 0, d_ok = 0, t_all = 0, t_ok = 0;
+      for (size_t k = 0; k < dets.size(); ++k)
+        if (dets[k].convex == convex) { ++d_all; d_ok += det_match[k] >= 0 ? 1 : 0; }
+      for (size_t t = 0; t < items.size(); ++t)
+        if (items[t].convex == convex) { ++t_all; t_ok += truth_match[t] >= 0 ? 1 : 0; }
+      per[convex ? "convex" : "concave"] = prf(d_ok, d_all, t_ok, t_all);
+    }
+    int d_ok = 0, t_ok = 0;
+    double loc_sum = 0, loc_max = 0;
+    for (size_t k = 0; k < dets.size(); ++k) d_ok += det_match[k] >= 0 ? 1 : 0;
+    for (size_t t = 0; t < items.size(); ++t) {
+      if (truth_match[t] < 0) continue;
+      ++t_ok;
+      const Det& d = dets[static_cast<size_t>(truth_match[t])];
+      const double err = norm(sub(items[t].p_O, d.p));
+      loc_sum += err;
+      loc_max = std::max(loc_max, err);
+      matched.push_back({{"true_type", items[t].type}, {"detected_type", d.type}, {"true_p_O", vec_json(items[t].p_O)},
+                         {"detected_p_O", vec_json(d.p)}, {"localisation_error_m", err},
+                         {"height_error_m", std::isfinite(items[t].height_m) ? finite_or_null(d.height - items[t].height_m) : json(nullptr)},
+                         {"width_error_m", items[t].width_m > 0 ? finite_or_null(d.width - items[t].width_m) : json(nullptr)}});
+    }
+    json feats = prf(d_ok, static_cast<int>(dets.size()), t_ok, static_cast<int>(items.size()));
+    feats["per_convexity"] = std::move(per);
+    feats["matched"] = std::move(matched);
+    feats["localisation_error_mean_m"] = t_ok ? json(loc_sum / t_ok) : json(nullptr);
+    feats["localisation_error_max_m"] = t_ok ? json(loc_max) : json(nullptr);
+    const double explored_m = m.coverage * (std::isfinite(m.perimeter_m) ? m.perimeter_m : 0.0);
+    feats["false_positives_per_100mm"] = explored_m > 0 ? json((static_cast<int>(dets.size()) - d_ok) / (explored_m / 0.1)) : json(nullptr);
+    feats["note"] = "a ridge (groove) counts once, at its top (bottom) centre; corners of the contour one each; "
+                    "match: same convexity, within max(2 mm, width/2)";
+    return feats;
+  };
   auto evaluate = [&](const haptex_pose2& T) {
     json e;
     // shape: model -> truth, and the covered truth -> model
@@ -992,66 +1096,32 @@ json ObjectModelBuilder::scores(const ObjectConfig& truth, const haptex_pose2& X
                       {"samples", n},
                       {"note", "against the true curvature averaged over ±2 mm (raw: unsmoothed); "
                                "away from features: > 5 mm + half a width from every true feature"}};
-    // features: greedy matching by distance within max(2 mm, width/2), per convexity
-    struct Det { Vec2 p; bool convex; std::string type; double height, width; };
-    std::vector<Det> dets;
-    if (m.have_output)
-      for (int i = 0; i < r.num_features; ++i) {
-        const haptex_feature& f = r.features[i];
-        dets.push_back({apply(T, to_vec(f.p_O)), f.convexity != HAPTEX_FEATURE_CONCAVE, kind_name(f.kind), f.height_m, f.width_m});
-      }
-    struct Pair { double d; size_t t, k; };
-    std::vector<Pair> pairs;
-    for (size_t t = 0; t < items.size(); ++t)
-      for (size_t k = 0; k < dets.size(); ++k) {
-        const double d = norm(sub(items[t].p_O, dets[k].p));
-        if (items[t].convex == dets[k].convex && d <= std::max(2e-3, 0.5 * items[t].width_m)) pairs.push_back({d, t, k});
-      }
-    std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.d < b.d; });
-    std::vector<int> truth_match(items.size(), -1), det_match(dets.size(), -1);
-    for (const Pair& p : pairs)
-      if (truth_match[p.t] < 0 && det_match[p.k] < 0) {
-        truth_match[p.t] = static_cast<int>(p.k);
-        det_match[p.k] = static_cast<int>(p.t);
-      }
-    json per = json::object(), matched = json::array();
-    for (const bool convex : {true, false}) {
-      int d_all = 0, d_ok = 0, t_all = 0, t_ok = 0;
-      for (size_t k = 0; k < dets.size(); ++k)
-        if (dets[k].convex == convex) { ++d_all; d_ok += det_match[k] >= 0 ? 1 : 0; }
-      for (size_t t = 0; t < items.size(); ++t)
-        if (items[t].convex == convex) { ++t_all; t_ok += truth_match[t] >= 0 ? 1 : 0; }
-      per[convex ? "convex" : "concave"] = prf(d_ok, d_all, t_ok, t_all);
-    }
-    int d_ok = 0, t_ok = 0;
-    double loc_sum = 0, loc_max = 0;
-    for (size_t k = 0; k < dets.size(); ++k) d_ok += det_match[k] >= 0 ? 1 : 0;
-    for (size_t t = 0; t < items.size(); ++t) {
-      if (truth_match[t] < 0) continue;
-      ++t_ok;
-      const Det& d = dets[static_cast<size_t>(truth_match[t])];
-      const double err = norm(sub(items[t].p_O, d.p));
-      loc_sum += err;
-      loc_max = std::max(loc_max, err);
-      matched.push_back({{"true_type", items[t].type}, {"detected_type", d.type}, {"true_p_O", vec_json(items[t].p_O)},
-                         {"detected_p_O", vec_json(d.p)}, {"localisation_error_m", err},
-                         {"height_error_m", std::isfinite(items[t].height_m) ? finite_or_null(d.height - items[t].height_m) : json(nullptr)},
-                         {"width_error_m", items[t].width_m > 0 ? finite_or_null(d.width - items[t].width_m) : json(nullptr)}});
-    }
-    json feats = prf(d_ok, static_cast<int>(dets.size()), t_ok, static_cast<int>(items.size()));
-    feats["per_convexity"] = std::move(per);
-    feats["matched"] = std::move(matched);
-    feats["localisation_error_mean_m"] = t_ok ? json(loc_sum / t_ok) : json(nullptr);
-    feats["localisation_error_max_m"] = t_ok ? json(loc_max) : json(nullptr);
-    const double explored_m = m.coverage * (std::isfinite(m.perimeter_m) ? m.perimeter_m : 0.0);
-    feats["false_positives_per_100mm"] = explored_m > 0 ? json((static_cast<int>(dets.size()) - d_ok) / (explored_m / 0.1)) : json(nullptr);
-    feats["note"] = "a ridge (groove) counts once, at its top (bottom) centre; corners of the contour one each; "
-                    "match: same convexity, within max(2 mm, width/2)";
-    e["features"] = std::move(feats);
+    e["features"] = score_features([&](int i) { return apply(T, to_vec(r.features[i].p_O)); });
     return e;
   };
   j["as_estimated"] = evaluate(T_final);
   j["aligned"] = evaluate(T_best);
+  // each feature where it was first seen, with the poses of that moment (the truth's from
+  // record_truth_for_scoring): what the sensing found, apart from the frame's later drift
+  if (!m.truth_history.empty() && m.have_output) {
+    auto true_pose_at = [&](double t_s) {
+      auto it = std::lower_bound(m.truth_history.begin(), m.truth_history.end(), t_s,
+                                 [](const std::pair<double, haptex_pose2>& a, double t) { return a.first < t; });
+      if (it == m.truth_history.end()) --it;
+      return it->second;
+    };
+    json fs = score_features([&](int i) {
+      const haptex_feature& f = r.features[i];
+      const Impl::Sighting* best = nullptr;
+      for (const Impl::Sighting& sg : m.sightings)
+        if (sg.kind == f.kind && norm(sub(sg.p_O, to_vec(f.p_O))) < 1e-6) best = &sg;
+      const haptex_pose2 X_b = best ? best->X_WO_b : m.X_WO_b;
+      const haptex_pose2 X_t = best ? true_pose_at(best->time_s) : X_WO_true_now;
+      return apply_inverse(X_t, apply(X_b, to_vec(f.p_O)));
+    });
+    fs["note"] = "each feature mapped with the builder's frame and the true pose at the update that first reported it";
+    j["at_first_sighting"] = std::move(fs);
+  }
 
   // radius (round objects) and the estimator's own account
   const bool round = truth.shape == ObjectShape::sphere || truth.shape == ObjectShape::disc;

@@ -13,9 +13,11 @@
 //    the pad (for the palm, a fixed flat pad, u = −x) and κ̂_o the running curvature estimate near
 //    the contact (the initial model's until there is one). The best kind present is used: flat
 //    pads (κ_f = 0, no amplification of errors: §2.3 "a flat tip is best"), else the palm, else
-//    round pads, else the runner's increment. Measured on the paper ball over one revolution:
-//    4° of drift, against the runner's estimate's 58° (its phase-1 rotation lags, and its
-//    orientation moves while the object is held still). The round pad's contact kinematics
+//    round pads, else the runner's increment; a pad using 90 % of its friction cone is taken to
+//    slide and left out. Measured on the paper ball over one revolution: 5° of drift, against
+//    the runner's estimate's 60° (its phase-1 rotation lags, and its orientation moves while the
+//    object is held still). It fails where the holders slide unnoticed (the ridge run, when the
+//    exploration stalls at the ridge: tens of degrees). The round pad's contact kinematics
 //    disagree with the truth by ~7° per phase 1 (Bullet's contact on it is not where the ball's
 //    and the pad's normals meet), which is why it comes last.
 //  - position: the runner's centre estimate, except while the palm holds, when it comes from the
@@ -90,8 +92,9 @@ struct TickFinger {
   double tactile_peak_fraction = std::numeric_limits<double>::quiet_NaN();
   double tactile_spread_m = std::numeric_limits<double>::quiet_NaN();
   int tactile_peaks = 0;
-  // Largest distance between this pad's simultaneous contact points with the object (the sensed
-  // point is their force-weighted mean; a pad bridging a concave place touches at two points).
+  // Largest distance between two of this pad's simultaneous contact points with the object whose
+  // normals differ by more than 10°: a pad bridging a concave place touches two surfaces, and the
+  // sensed point (their force-weighted mean) is off the object. 0 for one contact patch.
   double contact_spread_m = 0.0;
 };
 
@@ -125,6 +128,9 @@ TickSample make_tick_sample(const haptex_world_view& view, const haptex_task& ta
                             const haptex_tactile_frame* tactile_left = nullptr,
                             const haptex_tactile_frame* tactile_right = nullptr);
 
+// The tactile frame of finger `finger` in a sensor's output, or nullptr.
+const haptex_tactile_frame* tactile_frame_of(const haptex_sensor_output& output, int finger);
+
 // Separated maxima of a tactile image along the pad (u), on the column sums of the measured
 // image: a column is a peak when it exceeds both neighbours and `threshold_fraction` of the
 // largest column, and two peaks count separately only if the profile between them dips below
@@ -137,6 +143,10 @@ struct ObjectModelOptions {
   double min_normal_force_N = 0.05;   // contacts pressing less are not sampled; >= 0
   double slip_speed_min_m_s = 1e-3;   // sliding above this speed (friction samples); > 0
   bool use_tactile = true;            // take the contact from the tactile centroid when present
+  // The tactile centroid lies on the undeformed pad, which the object indents by F_n / k (the
+  // pad's contact stiffness, a property of the hand): move the point out by that much. Measured
+  // on the paper ball: without it the radius comes out 1.7 % small (0.4 mm).
+  bool correct_pad_indentation = true;
   // The noise model handed to the estimator with every sample [A]. Positions: Bullet's contact
   // points lie within 25 µm (1σ) of the true surface on the paper ball, the tactile centroid
   // within 20 µm (its README). Normals: a flat pad's is its orientation (joint angles, exact
@@ -201,6 +211,11 @@ class ObjectModelBuilder {
   // model" for every field.
   nlohmann::json scores(const ObjectConfig& truth, const haptex_pose2& X_WO_true_now,
                         const haptex_pose2& X_WO_est_now) const;
+
+  // Scoring only, never read by the estimation: the true object pose, kept every 10 ms so that
+  // scores() can also place each feature with the poses of the moment it was first reported
+  // ("at_first_sighting"), apart from the frame's later drift. Optional; cheap (call every tick).
+  void record_truth_for_scoring(double time_s, const haptex_pose2& X_WO_true);
 
   // The builder's current object frame in W (the frame of object_model.json).
   haptex_pose2 frame_W() const;

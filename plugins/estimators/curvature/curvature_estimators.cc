@@ -64,6 +64,7 @@ class CurvatureEstimator : public haptex::plugin::Estimator {
     friction_.min_slip_speed_m_s = p.number("min_slip_speed_m_s");
     friction_.force_sigma_N = p.number("force_sigma_N");
     detect_ = p.boolean("detect_features");
+    resighting_window_m_ = p.number("resighting_window_m");
   }
 
   void step(const haptex_estimator_input& in, haptex_estimator_output& out) override {
@@ -151,9 +152,9 @@ class CurvatureEstimator : public haptex::plugin::Estimator {
     // forget paths that grew (their keys changed)
     if (cache_.size() > 4 * paths.size() + 64) cache_.clear();
 
-    // ---- features, then the circle without them
+    // ---- features (kept across updates: see keep_first_sightings), then the circle without them
     std::vector<est::DetectedFeature> features;
-    if (detect_) features = est::detect_features(obs_, paths, curvature, features_);
+    if (detect_) features = keep_first_sightings(est::detect_features(obs_, paths, curvature, features_));
     std::vector<std::pair<double, double>> exclude;
     for (const est::DetectedFeature& f : features)
       exclude.push_back({std::min(f.s_begin_m, f.s_end_m) - 2e-3, std::max(f.s_begin_m, f.s_end_m) + 2e-3});
@@ -209,11 +210,77 @@ class CurvatureEstimator : public haptex::plugin::Estimator {
     copy_text(out.message, sizeof(out.message),
               (circle.summary.usable ? circle.summary.message : "curvature not usable: " + circle.summary.message) +
                   "; " + std::to_string(out.num_curvature) + " curvature estimates on " +
-                  std::to_string(paths.size()) + " paths; " + std::to_string(features.size()) + " features; friction: " +
-                  friction.summary.message);
+                  std::to_string(paths.size()) + " paths; " + std::to_string(features.size()) + " features" +
+                  (resighting_shift_m_ > 0 ? " (one seen again " + std::to_string(resighting_shift_m_ * 1e3).substr(0, 4) +
+                                                 " mm from its first place: the frame drifted)"
+                                           : std::string()) +
+                  "; friction: " + friction.summary.message);
   }
 
  private:
+  // The estimated object frame drifts, so a feature seen again later can come out elsewhere in O.
+  // Features are therefore kept from one update to the next at the place of their first sighting
+  // (the least drift): a detection of the same kind within match_distance of a kept feature, or
+  // within resighting_window_m of one that this update did not otherwise confirm, is that feature
+  // again. A kept feature that the update does not detect at all is dropped (it was noise).
+  std::vector<est::DetectedFeature> keep_first_sightings(std::vector<est::DetectedFeature> now) {
+    std::vector<est::DetectedFeature> out;
+    std::vector<bool> used(now.size(), false);
+    resighting_shift_m_ = 0.0;
+    for (const double window : {features_.match_distance_m, resighting_window_m_}) {
+      for (est::DetectedFeature& k : kept_) {
+        if (k.sightings < 0) continue;  // already confirmed in this update
+        double best = window;
+        int at = -1;
+        for (size_t i = 0; i < now.size(); ++i) {
+          if (used[i] || now[i].convexity != k.convexity || now[i].kind != k.kind) continue;
+          const double d = std::hypot(now[i].p_O.x - k.p_O.x, now[i].p_O.y - k.p_O.y);
+          if (d <= best) {
+            best = d;
+            at = static_cast<int>(i);
+          }
+        }
+        if (at < 0) continue;
+        used[static_cast<size_t>(at)] = true;
+        est::DetectedFeature f = k;  // first place; the rest from now
+        const est::DetectedFeature& n = now[static_cast<size_t>(at)];
+        f.evidence_curvature |= n.evidence_curvature;
+        f.evidence_tactile |= n.evidence_tactile;
+        f.evidence_dynamic |= n.evidence_dynamic;
+        f.evidence_kinematic |= n.evidence_kinematic;
+        f.score = std::max(f.score, n.score);
+        if (best <= features_.match_distance_m && std::abs(n.height_m) > std::abs(f.height_m)) {
+          f.height_m = n.height_m;
+          f.width_m = n.width_m;
+        }
+        f.sightings = std::max(f.sightings, n.sightings);
+        resighting_shift_m_ = std::max(resighting_shift_m_, best > features_.match_distance_m ? best : 0.0);
+        k = f;
+        k.sightings = -1 - k.sightings;  // mark confirmed (restored below)
+        out.push_back(f);
+      }
+    }
+    for (size_t i = 0; i < now.size(); ++i)
+      if (!used[i]) {
+        out.push_back(now[i]);
+        kept_.push_back(now[i]);
+        kept_.back().sightings = -1 - kept_.back().sightings;
+      }
+    // drop what this update did not confirm; unmark the rest
+    std::vector<est::DetectedFeature> next;
+    for (est::DetectedFeature& k : kept_)
+      if (k.sightings < 0) {
+        k.sightings = -1 - k.sightings;
+        next.push_back(k);
+      }
+    kept_ = std::move(next);
+    std::sort(out.begin(), out.end(), [](const est::DetectedFeature& a, const est::DetectedFeature& b) { return a.s_m < b.s_m; });
+    return out;
+  }
+
+  std::vector<est::DetectedFeature> kept_;
+  double resighting_window_m_ = 0.02;
+  double resighting_shift_m_ = 0.0;
   using Key = std::pair<size_t, size_t>;  // a path by its first sample and its length
   struct Cached {
     std::vector<est::CurvaturePoint> points;
@@ -252,6 +319,8 @@ class ProfileFitEstimator : public CurvatureEstimator {
       number_param("min_segment_m", 0.0015, 0.0, 0.1, "m", "still segments shorter than this do not enter the circle"), \
       number_param("min_slip_speed_m_s", 0.001, 0.0, 1.0, "m/s", "sliding faster than this: a friction sample"),   \
       number_param("force_sigma_N", 0.02, 1e-6, 10.0, "N", "σ of a force reading (friction fit)"),                 \
+      number_param("resighting_window_m", 0.02, 0.0, 0.2, "m",                                                  \
+                   "a feature found again this close to where it was first seen is the same one (the frame drifts)"), \
       bool_param("detect_features", true, "flag features (off: curvature and friction only)")
 
 const haptex_param_decl kArcParams[] = {

@@ -135,7 +135,8 @@ struct RidgeBall {
 };
 
 // A round fingertip of radius r_f whose centre is moved around the object at polar angle φ and
-// pressed until it touches: its contact points (one, or two when it bridges a concave place).
+// pressed until it touches: its contact points (one, or two when it bridges a concave place; a
+// soft pad indented by 0.3 mm touches both sides over a range of φ, as the simulated pads do).
 struct TipContact {
   Vec2 p{};
   Vec2 n{};
@@ -157,9 +158,20 @@ TipContact touch(const std::vector<Vec2>& boundary, double r_f, double phi) {
   TipContact t;
   std::vector<Vec2> near;
   for (const Vec2& q : boundary)
-    if (std::hypot(c.x - q.x, c.y - q.y) < r_f + 5e-6) near.push_back(q);
+    if (std::hypot(c.x - q.x, c.y - q.y) < r_f + 0.3e-3) near.push_back(q);
   t.p = near.front();
-  for (const Vec2& q : near) t.spread = std::max(t.spread, std::hypot(q.x - near.front().x, q.y - near.front().y));
+  double closest = kInf;
+  for (const Vec2& q : near) {
+    const double d = std::hypot(c.x - q.x, c.y - q.y);
+    if (d < closest) {
+      closest = d;
+      t.p = q;
+    }
+  }
+  // the touched boundary points fall into separate pieces when the pad bridges a concave place
+  for (size_t i = 1; i < near.size(); ++i)
+    if (std::hypot(near[i].x - near[i - 1].x, near[i].y - near[i - 1].y) > 0.5e-3)
+      t.spread = std::max(t.spread, std::hypot(near.back().x - near.front().x, near.back().y - near.front().y));
   if (t.spread > 1e-3) {  // the sensed point is the mean of the two
     Vec2 m{};
     for (const Vec2& q : near) m = {m.x + q.x / static_cast<double>(near.size()), m.y + q.y / static_cast<double>(near.size())};
