@@ -98,7 +98,7 @@ inline TipTarget tip_target(const haptex_world_view& view, const haptex_task& ta
     out.press_N = task.normal_force_N;
   } else {  // holding (phases 2/3), or terminated: stay where the phase found the tip
     out.X_WT_des = T0;
-    out.press_N = task.phase == HAPTEX_TASK_NONE ? task.hold_force_N : task.hold_force_N;
+    out.press_N = task.hold_force_N;
   }
   return out;
 }
