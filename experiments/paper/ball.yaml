@@ -6,6 +6,10 @@
 # ranges, bases 45 mm either side of the palm centre and 20 mm below the palm's top, so the ball
 # resting on the palm (gravity points into the palm) sits in the middle of both workspaces.
 # Left: flat pad; right: round 25 mm pad. μ = 1 on every pair.
+# Sensors, as the paper's fingertips: an 8×8 tactile array on each (tactile.csv; the object model
+# takes the contact from its centroid) and the strain-gauge fingertip force sensors (0.02 N noise).
+# The hand learns the object's shape and friction from touch (object_model.json), and plans with
+# the radius it estimated once that is usable (exploration.plan_with_estimate).
 name: paper_ball
 description: Three-phase exploration of the 23 mm ball, clockwise, one revolution.
 seed: 1
@@ -34,12 +38,19 @@ object:
   X_WO: {x_m: 0.0, y_m: 0.023, theta_deg: 0.0}
 controller:
   plugin: haptex.controller.explore_impedance
+sensors:
+  - plugin: haptex.sensor.tactile_array
+    params: {fingers: both}
+  - plugin: haptex.sensor.fingertip_force
+    params: {fingers: both, noise_N: 0.02}
 exploration:
   enabled: true
   direction: clockwise
   phase1_palm_contact: false   # lift the ball a little while turning it (the palm would brake it)
   planner:
     plugin: haptex.planner.heuristic
+  estimator:
+    plugin: haptex.estimator.profile_fit
   object_model: {shape: sphere, radius_m: 0.023}
   startup_duration_s: 0.25
   phase_time_limit_s: 8.0

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -58,7 +59,51 @@ TEST(Exploration, BallTurnsAFullRevolutionWithoutLosingTheGrasp) {
     EXPECT_NE(e["end_event"], "time_limit") << e.dump();  // ended by workspace, stability or goal
   }
   EXPECT_EQ(transitions, s["transitions"].get<int>());
+
+  // What the hand learned from touch (the truth is used only for these scores): the radius
+  // within 5 % of 23 mm, no features on the plain ball, the kinetic friction, the model file.
+  const nlohmann::json& om = s["object_model"];
+  EXPECT_TRUE(om["radius"]["usable"].get<bool>()) << om["radius"].dump();
+  EXPECT_NEAR(om["radius"]["estimate_m"].get<double>(), 0.023, 0.05 * 0.023) << om["radius"].dump();
+  EXPECT_EQ(om["aligned"]["features"]["detected"].get<int>(), 0) << om["aligned"]["features"].dump();
+  EXPECT_NEAR(om["friction"]["mu_k_estimate"].get<double>(), 1.0, 0.05) << om["friction"].dump();
+  const nlohmann::json model = nlohmann::json::parse(read_file(dir + "/object_model.json"));
+  EXPECT_EQ(model["schema"], "haptex.object_model/1");
+  EXPECT_GE(model["coverage"].get<double>(), 0.9);
+  EXPECT_TRUE(model["features"].empty()) << model["features"].dump();
   std::filesystem::remove_all(dir);
+}
+
+// The radius estimate's spread over seeds against the SCIENCE.md §2.4 limit the estimator
+// predicts for the samples, arc and noise model it used. Only the tactile noise differs between
+// seeds (the controller does not read the arrays, so the physics is the same), and the noise
+// model assumes 50 µm per contact point while the array's own noise moves its centroid by about
+// 17 µm rms: the spread should come out near 0.35 of the prediction (measured: 0.020 against
+// 0.056 1/m over seeds 1-5). It must be below the limit, and not zero (the seed reaches the fit).
+TEST(Exploration, RadiusSpreadOverSeedsIsWithinTheStatisticalLimit) {
+  std::vector<double> kappa_1_m;
+  double predicted_sigma_1_m = 0.0;
+  for (int seed = 1; seed <= 5; ++seed) {
+    const std::string dir = std::filesystem::temp_directory_path() /
+                            ("haptex_explore_seeds_" + std::to_string(::getpid()) + "_" + std::to_string(seed));
+    std::filesystem::remove_all(dir);
+    const CommandResult r = run_command(kHaptex + " run " + kSource + "/experiments/paper/ball.yaml --out " + dir +
+                                        " --no-report --set duration_s=25 --seed " + std::to_string(seed));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const nlohmann::json s = nlohmann::json::parse(read_file(dir + "/summary.json"));
+    const nlohmann::json& radius = s["object_model"]["radius"];
+    ASSERT_TRUE(radius["usable"].get<bool>()) << radius.dump();
+    EXPECT_NEAR(radius["estimate_m"].get<double>(), 0.023, 0.05 * 0.023);
+    kappa_1_m.push_back(radius["curvature_1_m"].get<double>());
+    predicted_sigma_1_m += radius["curvature_predicted_sigma_1_m"].get<double>() / 5.0;
+    std::filesystem::remove_all(dir);
+  }
+  double mean = 0.0, var = 0.0;
+  for (double k : kappa_1_m) mean += k / 5.0;
+  for (double k : kappa_1_m) var += (k - mean) * (k - mean) / 4.0;
+  const double spread_1_m = std::sqrt(var);
+  EXPECT_LT(spread_1_m, 1.2 * predicted_sigma_1_m) << "spread " << spread_1_m << " 1/m";
+  EXPECT_GT(spread_1_m, 0.15 * predicted_sigma_1_m) << "spread " << spread_1_m << " 1/m";
 }
 
 // Rolling alone wears the round fingertip out: with the pure-rolling planner the right contact

@@ -65,7 +65,12 @@ struct ExplorationConfig {
   bool enabled = false;
   ExplorationDirection direction = ExplorationDirection::clockwise;
   PluginChoice planner{"haptex.planner.heuristic", {}, {}, "exploration.planner"};
+  // The estimator plugin that builds the object model from touch (object_model.json).
+  PluginChoice estimator{"haptex.estimator.profile_fit", {}, {}, "exploration.estimator"};
   PlannerObjectModel object_model;
+  // Plan each phase with the radius estimated from touch once the estimate is usable, instead
+  // of object_model.radius_m (which stays the planner's model until then).
+  bool plan_with_estimate = true;
   double startup_duration_s = 0.25;       // start-up (ramp) segment of every phase; [0, limit)
   double phase_time_limit_s = 10.0;       // (0, 3600]
   double start_margin_deg = 10.0;         // accept a grasp at margin >= this; (stop, 90]

@@ -616,6 +616,7 @@ ExperimentConfig load(const std::string& text, const std::string& source,
   config.source_path = source;
   config.controller.location = SourceLocation{source, 0, 0};
   config.exploration.planner.location = SourceLocation{source, 0, 0};
+  config.exploration.estimator.location = SourceLocation{source, 0, 0};
   fs::path base_dir = fs::path(source).parent_path();
   if (base_dir.empty()) base_dir = ".";
 

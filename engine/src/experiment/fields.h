@@ -240,7 +240,9 @@ void visit_fields(V& v, ExplorationConfig& s) {
   v("enabled", s.enabled);
   v("direction", s.direction);
   v("planner", s.planner);
+  v("estimator", s.estimator);
   v("object_model", s.object_model);
+  v("plan_with_estimate", s.plan_with_estimate);
   v("startup_duration_s", s.startup_duration_s);
   v("phase_time_limit_s", s.phase_time_limit_s);
   v("start_margin_deg", s.start_margin_deg);

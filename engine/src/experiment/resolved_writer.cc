@@ -162,7 +162,10 @@ void add_declared_params(ExperimentConfig& config, const DeclaredParams& declare
   add(config.controller, HAPTEX_KIND_CONTROLLER);
   for (PluginChoice& sensor : config.sensors) add(sensor, HAPTEX_KIND_SENSOR);
   // (a disabled section is written only when it differs from the defaults: leave it alone)
-  if (config.exploration.enabled) add(config.exploration.planner, HAPTEX_KIND_PLANNER);
+  if (config.exploration.enabled) {
+    add(config.exploration.planner, HAPTEX_KIND_PLANNER);
+    add(config.exploration.estimator, HAPTEX_KIND_ESTIMATOR);
+  }
 }
 
 std::string resolved_yaml(const ExperimentConfig& config,

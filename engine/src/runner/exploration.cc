@@ -7,6 +7,7 @@
 #include "grasp/grasp_stability.h"
 #include "objects/objects.h"
 #include "phase/phase_machine.h"
+#include "runner/object_model.h"
 #include "runner/output_files.h"
 #include "runner/run_stats.h"
 #include "runner/sensor_set.h"
@@ -415,6 +416,8 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
   const ResolvedParams controller_params = ResolvedParams::resolve(*controller_plugin.descriptor, config.controller);
   const DiscoveredPlugin& planner_plugin = registry.require(ex.planner, HAPTEX_KIND_PLANNER);
   const ResolvedParams planner_params = ResolvedParams::resolve(*planner_plugin.descriptor, ex.planner);
+  const DiscoveredPlugin& estimator_plugin = registry.require(ex.estimator, HAPTEX_KIND_ESTIMATOR);
+  const ResolvedParams estimator_params = ResolvedParams::resolve(*estimator_plugin.descriptor, ex.estimator);
   PhaseMachine machine(phase_config(ex));  // throws ConfigError for a bad config
 
   const bool write = !options.run_directory.empty();
@@ -429,6 +432,8 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
         {"controller_plugin_library", controller_plugin.library_path},
         {"planner_plugin_version", planner_plugin.descriptor->version},
         {"planner_plugin_library", planner_plugin.library_path},
+        {"estimator_plugin_version", estimator_plugin.descriptor->version},
+        {"estimator_plugin_library", estimator_plugin.library_path},
     };
     ExperimentConfig resolved = config;
     // every declared parameter of every plugin (controller, sensors, planner) with its value
@@ -447,6 +452,9 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
   SensorSet sensors(config, registry, trial_rng);
   if (write) sensors.open_tactile_log(dir);
   Coverage coverage(config.scene.object);
+  // what the hand learns about the object from touch (object_model.json, summary "object_model")
+  PluginInstance estimator = PluginInstance::create(estimator_plugin, estimator_params);
+  ObjectModelBuilder object_model(config, &estimator);
   // stick-slip of each fingertip from its tangential and normal force (events.jsonl)
   StickSlipMonitorConfig stick_slip_config;
   stick_slip_config.sample_period_s = config.scene.world.time_step_s;
@@ -744,6 +752,11 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
         const double travel = std::clamp(against * wrap_pi(goal_W - world_angle), 0.0, deg_to_rad(ex.contact_travel_deg));
         pin.goal_contact_angle_O_rad = pin.start_contact_angle_O_rad + against * travel;
       }
+      // the running estimate from touch replaces the initial model's radius once it is usable
+      // (the centre stays the runner's, whose radius is the initial model's: feeding the
+      // estimate into it as well measured worse on the square)
+      const PlannerModel learned = object_model.model_for_planner();
+      if (ex.plan_with_estimate && learned.from_data) pin.object.radius_m = learned.radius_m;
       plan = haptex_planner_output{};
       plan.region = HAPTEX_PLANNER_NO_REGION;
       const std::string perr = planner.step(&pin, &plan);
@@ -852,6 +865,21 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
     theta_true_unwrapped += wrap_pi(view.X_WO.theta_rad - last_theta_true);
     last_theta_true = view.X_WO.theta_rad;
     const Sensed after = sense(view);
+    {
+      const haptex_tactile_frame* tactile[2] = {nullptr, nullptr};
+      if (tactile_sensor >= 0)
+        for (int f = 0; f < 2; ++f)
+          tactile[f] = tactile_frame_of(sensors.output(static_cast<size_t>(tactile_sensor)), f);
+      object_model.record_truth_for_scoring(view.time_s, view.X_WO);  // scoring only
+      const std::string model_error = object_model.add_tick(
+          make_tick_sample(view, task, after.tip_touch, after.p_WC_tip, after.n_out_W_tip, after.f_tip_on_object_W,
+                           after.palm_touch, after.p_WC_palm, tactile[0], tactile[1]));
+      if (!model_error.empty()) {
+        status = "failed";
+        reason = model_error;
+        break;
+      }
+    }
     // stick-slip of the sliding finger, while it slides (phase changes and start-up ramps move
     // the forces too, and are not stick-slip)
     for (int f = 0; f < 2; ++f)
@@ -1028,7 +1056,21 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
   summary["time_with_link_contacts_s"] = static_cast<double>(ticks_with_link_contacts) * h;
   summary["object_final_offset_m"] = std::hypot(view.X_WO.x_m - X_WO_initial.x_m, view.X_WO.y_m - X_WO_initial.y_m);
   summary["phases"] = phases_log;
-  summary["not_computed"] = {"curvature_error", "features", "shape_error"};
+  {
+    const std::string model_error = object_model.finish();
+    if (write) write_file_atomically(dir + "/object_model.json", object_model.object_model_json().dump(1) + "\n");
+    summary["object_model"] = object_model.scores(config.scene.object, view.X_WO, x.estimate().X_WO);
+    summary["object_model"]["estimator"] = {{"name", ex.estimator.name}, {"version", estimator_plugin.descriptor->version}};
+    if (!model_error.empty()) {
+      summary["object_model"]["error"] = model_error;
+      if (status != "failed") {
+        status = "failed";
+        reason = model_error;
+        summary["status"] = status;
+        summary["termination_reason"] = reason;
+      }
+    }
+  }
 
   TrialSummary result;
   result.status = status;
