@@ -547,6 +547,7 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
   bool need_plan = true;
   bool acquired = false;
   std::array<double, 3> margins_now{kNoGraspMargin_rad, kNoGraspMargin_rad, kNoGraspMargin_rad};  // hold, next, bypass
+  ExplorationPhase phase_of_margins = ExplorationPhase::phase1;  // the phase margins_now was computed for
   double both_touching_s = 0.0;
   Vec2 home_centre{};  // phase 1 brings the object back to where the grasp was made
   // where the first grasp touched the object (world angles about the model centre): a moving
@@ -642,7 +643,10 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
     const ExplorationPhase bypass = PhaseMachine::bypass_target(phase_now, machine.config().direction);
     // The three friction-margin LPs are half the cost of a tick: they run at the rate the phase
     // machine needs (every kMarginEveryTicks ticks, and on a phase's first tick), not every tick.
-    if (need_plan || tick % kMarginEveryTicks == 0) {
+    // (and whenever the phase changed: the margins of the previous phase's grasps say nothing
+    // about this one's, and a stale low one would end the new phase at once)
+    if (need_plan || tick % kMarginEveryTicks == 0 || phase_now != phase_of_margins) {
+      phase_of_margins = phase_now;
       margins_now[0] = x.grasp_margin(phase_now, !in_startup);
       margins_now[1] = x.grasp_margin(next, false);
       margins_now[2] = x.grasp_margin(bypass, false);
