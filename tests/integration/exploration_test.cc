@@ -71,6 +71,39 @@ TEST(Exploration, BallTurnsAFullRevolutionWithoutLosingTheGrasp) {
   EXPECT_EQ(model["schema"], "haptex.object_model/1");
   EXPECT_GE(model["coverage"].get<double>(), 0.9);
   EXPECT_TRUE(model["features"].empty()) << model["features"].dump();
+  // a smooth ball never blocks the moving finger: it never hops
+  const Table t = read_csv(dir + "/timeseries.csv");
+  for (const char* hop : {"controller_left_hop", "controller_right_hop"})
+    for (double v : t.column(hop)) ASSERT_EQ(v, 0.0) << hop;
+  std::filesystem::remove_all(dir);
+}
+
+// The ridge (3 mm high, 4 mm wide, starting on top of the ball) reaches the right fingertip
+// after about 90 degrees of clockwise turning. The round pad touches it beside the contact
+// (two patches with different normals) and pushing on would drag the ball back, so the moving
+// finger hops over it; the ball turns past the point where the ridge meets the finger. Then the
+// right finger has used up its workspace, phase 1 can plan no rotation cycle after cycle, and
+// the run ends for want of a stable grasp within the workspace (measured: -99 deg at 17.5 s).
+TEST(Exploration, RidgeIsCrossedByHoppingThenTheWorkspaceEndsTheRun) {
+  const std::string dir = std::filesystem::temp_directory_path() /
+                          ("haptex_explore_ridge_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const CommandResult r = run_command(kHaptex + " run " + kSource + "/experiments/paper/ball_ridge.yaml --out " + dir +
+                                      " --no-report --set duration_s=40");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json s = nlohmann::json::parse(read_file(dir + "/summary.json"));
+  EXPECT_LE(s["object_rotation_deg"].get<double>(), -90.0) << "the ridge got past the right fingertip";
+  EXPECT_EQ(s["status"], "terminated") << s.dump(2);
+  EXPECT_EQ(s["termination_reason"], "no stable grasp within the workspace");
+  const Table t = read_csv(dir + "/timeseries.csv");
+  double hop_s = 0.0;
+  for (double v : t.column("controller_right_hop")) hop_s += v * 0.01;  // rows every 10 ticks of 1 ms
+  EXPECT_GT(hop_s, 0.1) << "the right finger hopped over the ridge";
+  bool stalled = false;
+  for (const nlohmann::json& e : read_events(dir + "/events.jsonl"))
+    if (e["event"] == "exploration_terminated")
+      stalled = e["detail"].get<std::string>().find("could plan less than 2 deg") != std::string::npos;
+  EXPECT_TRUE(stalled);
   std::filesystem::remove_all(dir);
 }
 

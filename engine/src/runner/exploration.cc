@@ -52,6 +52,8 @@ constexpr double kAcquireTimeout_s = 0.5;
 // Grasp margins are evaluated every this many ticks (5 ms at 1 kHz: well inside the time a
 // grasp takes to change; phases last hundreds of ticks).
 constexpr long kMarginEveryTicks = 5;
+// A phase 1 planned to turn the object less than this is stalled (its workspace is used up).
+const double kStalledRotation_rad = 2.0 * kPi / 180.0;
 // A grasp whose required contact is missing gets this margin (certainly lost, finite for JSON).
 const double kNoGraspMargin_rad = -kPi / 2;
 const char* kFingerNames[2] = {"left", "right"};
@@ -77,11 +79,19 @@ struct Sensed {
   std::array<double, 2> tip_tangential_N{0, 0};
   std::array<Vec2, 2> f_tip_on_object_W{};
   std::array<int, 2> link_contacts{0, 0};
+  // A pad can touch the object in two places whose normals differ (a ridge beside the contact):
+  // its contacts split into up to two patches (normals within kPatchSpread_rad of the heaviest
+  // contact's, and the rest), each a force-weighted point and normal, for the grasp analysis.
+  std::array<int, 2> tip_patches{0, 0};
+  std::array<std::array<Vec2, 2>, 2> p_WC_patch{};
+  std::array<std::array<Vec2, 2>, 2> n_out_W_patch{};
   bool palm_touch = false;
   Vec2 p_WC_palm{};
   double palm_normal_N = 0.0;
   Vec2 f_palm_on_object_W{};
 };
+
+constexpr double kPatchSpread_rad = 10.0 * kPi / 180.0;
 
 Sensed sense(const haptex_world_view& view) {
   Sensed s;
@@ -91,6 +101,14 @@ Sensed sense(const haptex_world_view& view) {
     int count = 0;
   };
   Acc tip[2], palm;
+  // each tip's contacts, for the patches (fixed storage: the steady tick allocates nothing)
+  struct TipContact {
+    Vec2 p, n_out;
+    double w;
+  };
+  constexpr int kMaxTipContacts = 16;
+  std::array<std::array<TipContact, kMaxTipContacts>, 2> tip_contacts;
+  std::array<int, 2> num_tip_contacts{0, 0};
   for (int i = 0; i < view.num_contacts; ++i) {
     const haptex_contact& c = view.contacts[i];
     const bool object_is_a = c.body_a.kind == HAPTEX_BODY_OBJECT;
@@ -110,6 +128,8 @@ Sensed sense(const haptex_world_view& view) {
     if (other.kind == HAPTEX_BODY_FINGER_LINK && other.finger >= 0 && other.finger < 2) {
       if (other.link == HAPTEX_JOINTS_PER_FINGER - 1) {
         acc = &tip[other.finger];
+        int& k = num_tip_contacts[static_cast<size_t>(other.finger)];
+        if (k < kMaxTipContacts) tip_contacts[static_cast<size_t>(other.finger)][static_cast<size_t>(k++)] = {p, n_out, w};
         s.tip_normal_N[other.finger] += c.normal_force_N;
         s.tip_tangential_N[other.finger] += sign * c.tangential_force_N;
         s.f_tip_on_object_W[other.finger] = add(s.f_tip_on_object_W[other.finger], f);
@@ -133,6 +153,34 @@ Sensed sense(const haptex_world_view& view) {
     s.p_WC_tip[f] = scale(tip[f].p, 1.0 / tip[f].w);
     const double nn = norm(tip[f].n);
     s.n_out_W_tip[f] = nn > 0 ? scale(tip[f].n, 1.0 / nn) : Vec2{0, 1};
+    // patches: around the heaviest contact's normal, and the rest
+    const auto& cs = tip_contacts[static_cast<size_t>(f)];
+    const int n_cs = num_tip_contacts[static_cast<size_t>(f)];
+    int heaviest = 0;
+    for (int i = 1; i < n_cs; ++i)
+      if (cs[static_cast<size_t>(i)].w > cs[static_cast<size_t>(heaviest)].w) heaviest = i;
+    const Vec2 n_main = cs[static_cast<size_t>(heaviest)].n_out;
+    Acc patch[2];
+    for (int i = 0; i < n_cs; ++i) {
+      const TipContact& c = cs[static_cast<size_t>(i)];
+      Acc& a = patch[dot(c.n_out, n_main) >= std::cos(kPatchSpread_rad) ? 0 : 1];
+      a.w += c.w;
+      a.p = add(a.p, scale(c.p, c.w));
+      a.n = add(a.n, scale(c.n_out, c.w));
+      a.count += 1;
+    }
+    if (patch[1].count == 0) {  // one patch: the tip's contact as above
+      s.tip_patches[f] = 1;
+      s.p_WC_patch[f][0] = s.p_WC_tip[f];
+      s.n_out_W_patch[f][0] = s.n_out_W_tip[f];
+    } else {
+      s.tip_patches[f] = 2;
+      for (int k = 0; k < 2; ++k) {
+        s.p_WC_patch[f][k] = scale(patch[k].p, 1.0 / patch[k].w);
+        const double pn = norm(patch[k].n);
+        s.n_out_W_patch[f][k] = pn > 0 ? scale(patch[k].n, 1.0 / pn) : s.n_out_W_tip[f];
+      }
+    }
   }
   if (palm.count > 0) {
     s.palm_touch = true;
@@ -242,6 +290,9 @@ class Explorer {
         since_touch_s_[f] = 0;
         p_WC_[f] = now.p_WC_tip[f];
         n_out_[f] = now.n_out_W_tip[f];
+        patches_[f] = now.tip_patches[f];
+        p_WC_patch_[f] = now.p_WC_patch[f];
+        n_out_patch_[f] = now.n_out_W_patch[f];
       } else {
         since_touch_s_[f] += h;
       }
@@ -312,6 +363,17 @@ class Explorer {
   GraspContact tip_grasp_contact(int f) const {
     return GraspContact{p_WC_[f], scale(n_out_[f], -1.0), e_.planner_mu};
   }
+  // The tip's contacts for the grasp analysis: its one contact, or its two patches (a pad that
+  // also touches a feature beside the contact is held by both). Returns how many it wrote.
+  int add_tip_grasp_contacts(int f, GraspContact* out) const {
+    if (patches_[f] < 2) {
+      out[0] = tip_grasp_contact(f);
+      return 1;
+    }
+    for (int k = 0; k < 2; ++k)
+      out[k] = GraspContact{p_WC_patch_[f][static_cast<size_t>(k)], scale(n_out_patch_[f][static_cast<size_t>(k)], -1.0), e_.planner_mu};
+    return 2;
+  }
   GraspContact palm_grasp_contact() const {
     // measured when touching, else where the model would touch the palm
     const Vec2 p = sensed_.palm_touch ? sensed_.p_WC_palm : Vec2{c_.x, view_.palm_top_y_m};
@@ -335,21 +397,25 @@ class Explorer {
   double grasp_margin(ExplorationPhase phase, bool measured_push) const {
     if (phase == ExplorationPhase::phase1) {
       if (!in_contact_[0] || !in_contact_[1]) return kNoGraspMargin_rad;
-      const GraspContact cs[2] = {tip_grasp_contact(0), tip_grasp_contact(1)};
-      return margin_of(cs, Vec2{}, c_);
+      GraspContact cs[4];
+      int n = add_tip_grasp_contacts(0, cs);
+      n += add_tip_grasp_contacts(1, cs + n);
+      return margin_of(std::span<const GraspContact>(cs, static_cast<size_t>(n)), Vec2{}, c_);
     }
     if (!palm_enabled_) return kNoGraspMargin_rad;
     const int holder = phase == ExplorationPhase::phase2 ? 0 : 1;
     const int mover = 1 - holder;
     if (!in_contact_[holder]) return kNoGraspMargin_rad;
-    const GraspContact cs[2] = {tip_grasp_contact(holder), palm_grasp_contact()};
+    GraspContact cs[3];
+    int n = add_tip_grasp_contacts(holder, cs);
+    cs[n++] = palm_grasp_contact();
     Vec2 push{}, at = c_;
     if (in_contact_[mover]) {
       push = measured_push ? sensed_.f_tip_on_object_W[mover]
                            : scale(n_out_[mover], -e_.normal_force_N);
       at = p_WC_[mover];
     }
-    return margin_of(cs, push, at);
+    return margin_of(std::span<const GraspContact>(cs, static_cast<size_t>(n)), push, at);
   }
 
   // ---- workspace: joint margins, and the pad's own extent (a contact at the pad's edge)
@@ -398,6 +464,8 @@ class Explorer {
   std::array<bool, 2> ever_touched_{false, false};
   std::array<bool, 2> in_contact_{false, false};
   std::array<Vec2, 2> p_WC_{}, n_out_{};
+  std::array<int, 2> patches_{1, 1};
+  std::array<std::array<Vec2, 2>, 2> p_WC_patch_{}, n_out_patch_{};
   Vec2 c_{}, v_c_{};
   bool has_centre_ = false, estimate_valid_ = false;
   double theta_est_ = 0.0, omega_est_ = 0.0;
@@ -546,6 +614,8 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
   uint64_t phase_index = 0;
   bool need_plan = true;
   bool acquired = false;
+  int stalled_phase1s = 0;  // consecutive phase 1s that could plan (almost) no rotation
+  bool stalled = false;
   std::array<double, 3> margins_now{kNoGraspMargin_rad, kNoGraspMargin_rad, kNoGraspMargin_rad};  // hold, next, bypass
   ExplorationPhase phase_of_margins = ExplorationPhase::phase1;  // the phase margins_now was computed for
   double both_touching_s = 0.0;
@@ -768,6 +838,22 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
         status = "failed";
         reason = perr;
         break;
+      }
+      // A phase 1 that can plan (almost) no rotation, cycle after cycle, means the workspace
+      // left no stable grasp that turns the object: the cycle would repeat without end.
+      if (out.phase == ExplorationPhase::phase1) {
+        stalled_phase1s = std::abs(plan.object_rotation_rad) < kStalledRotation_rad ? stalled_phase1s + 1 : 0;
+        if (stalled_phase1s > ex.max_consecutive_bypasses) {
+          stalled = true;
+          status = "terminated";
+          reason = "no stable grasp within the workspace";
+          events.write(event_json(view, "exploration_terminated",
+                                  {{"from", "phase1"},
+                                   {"reason", reason},
+                                   {"detail", std::to_string(stalled_phase1s) +
+                                                  " phase 1s in a row could plan less than 2 deg of rotation"}}));
+          break;
+        }
       }
       phase_start_theta_est = x.theta_est_;
       phase_start_centre = x.c_;
@@ -1027,7 +1113,7 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
                                     "null: the trial ended during that phase"}};
   }
   summary["cycles"] = counts.cycles;
-  summary["exploration_terminated"] = machine.terminated();
+  summary["exploration_terminated"] = machine.terminated() || stalled;
   summary["grasp_lost_events"] = grasp_lost_events;
   const double total_rotation = theta_true_unwrapped - X_WO_initial.theta_rad;
   summary["object_rotation_deg"] = rad_to_deg(total_rotation);

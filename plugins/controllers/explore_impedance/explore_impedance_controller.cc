@@ -46,14 +46,19 @@ class ExploreImpedanceController : public haptex::plugin::Controller {
         palm_press_N_(p.number("palm_press_N")),
         max_hold_spring_N_(p.number("max_hold_spring_force_N")),
         max_tangential_N_(p.number("max_tangential_force_N")),
+        hop_height_m_(p.number("hop_height_m")),
+        hop_length_m_(p.number("hop_length_m")),
+        blocked_time_s_(p.number("blocked_time_s")),
         gravity_compensation_(p.boolean("gravity_compensation")) {
-    channels_.count = 6;
+    channels_.count = 8;
     channels_.names[0] = "left_press_N";
     channels_.names[1] = "right_press_N";
     channels_.names[2] = "left_target_error_m";
     channels_.names[3] = "right_target_error_m";
     channels_.names[4] = "squeeze_N";
     channels_.names[5] = "object_torque_Nm";
+    channels_.names[6] = "left_hop";   // 1 while the moving tip hops over a feature
+    channels_.names[7] = "right_hop";
   }
 
   void reset(const haptex_world_view& view) override {
@@ -65,9 +70,13 @@ class ExploreImpedanceController : public haptex::plugin::Controller {
     const haptex_world_view& view = *input.view;
     const haptex_task* task = input.task;
     if (task && ex::latch_phase(latch_, *task, view)) {
-      for (int f = 0; f < 2; ++f)
+      for (int f = 0; f < 2; ++f) {
         for (int i = 0; i < 3; ++i) latched_[f][i] = last_[f][i];
+        hop_[f] = Hop{};
+      }
     }
+    h_s_ = last_time_s_ >= 0 && view.time_s > last_time_s_ ? view.time_s - last_time_s_ : 0.0;
+    last_time_s_ = view.time_s;
     const double w_ramp = task ? std::clamp(task->ramp_weight, 0.0, 1.0) : 1.0;
     double wrench[2][3] = {};
     if (task && task->phase == HAPTEX_TASK_PHASE1)
@@ -225,9 +234,13 @@ class ExploreImpedanceController : public haptex::plugin::Controller {
         fy = target.press_N * py + spring * ty - d_ * V[1];
       } else {
         // tangential stiffness only: the normal direction is force-controlled
-        const double ft = std::clamp(k_t_ * (ex_m * tx + ey_m * ty), -max_tangential_N_, max_tangential_N_);
-        fx = target.press_N * nx + ft * tx - d_ * V[0];
-        fy = target.press_N * ny + ft * ty - d_ * V[1];
+        const double e_t = ex_m * tx + ey_m * ty;
+        const double ft = std::clamp(k_t_ * e_t, -max_tangential_N_, max_tangential_N_);
+        double press = target.press_N;
+        if (task && task->phase != HAPTEX_TASK_PHASE1 && task->moving_finger == f && hop_height_m_ > 0)
+          press = feature_crossing_press(view, f, X_WT, V, target, e_t, tx, ty);
+        fx = press * nx + ft * tx - d_ * V[0];
+        fy = press * ny + ft * ty - d_ * V[1];
       }
       const double mz = k_r_ * ex::wrap_pi(target.X_WT_des.theta_rad - X_WT.theta_rad) - d_r_ * V[2];
       wrench[f][0] = fx;
@@ -238,12 +251,81 @@ class ExploreImpedanceController : public haptex::plugin::Controller {
     }
     channels_.values[4] = 0.0;
     channels_.values[5] = 0.0;
+    for (int f = 0; f < 2; ++f) channels_.values[6 + f] = hop_[f].active ? 1.0 : 0.0;
+  }
+
+  // Feature crossing. A fingertip pressed along the model's normal cannot slide over a ridge
+  // whose flank is steeper than 90° minus the friction angle (the flank's friction cone holds
+  // the push: a 3 mm × 4 mm ridge at μ = 0.8 jams it), and pushing harder only drags the
+  // object round. So, when the moving tip is blocked — its tangential spring saturated while it
+  // makes no progress for blocked_time_s — it hops: the normal direction becomes a spring to
+  // hop_height_m off the surface where it was blocked, until the tip has gone hop_length_m
+  // further along its path; then it presses down again with the normal force.
+  struct Hop {
+    double blocked_s = 0.0;
+    bool active = false;
+    double elapsed_s = 0.0;
+    haptex_vec2 p_W_start{};   // tip position where the hop began
+    double direction = 1.0;    // along t = (−n_y, n_x): the way the path goes
+  };
+  double feature_crossing_press(const haptex_world_view& view, int f, const haptex_pose2& X_WT, const double V[3],
+                                const ex::TipTarget& target, double e_t, double tx, double ty) {
+    Hop& hop = hop_[f];
+    const double nx = target.d_in_W.x, ny = target.d_in_W.y;
+    if (!hop.active) {
+      const double v_t = V[0] * tx + V[1] * ty;
+      const bool saturated = std::abs(k_t_ * e_t) >= 0.95 * max_tangential_N_;
+      const bool stalled = std::abs(v_t) < 1e-3 && ex::measured_tip_normal_N(view, f) > 0.0;
+      // the pad touches the object in two places whose normals differ (a feature beside the
+      // contact, as a tactile array sees it): pushing on would push the feature
+      const bool on_feature = pad_contact_normal_spread_rad(view, f) > feature_spread_rad_;
+      hop.blocked_s = (saturated && stalled) || on_feature ? hop.blocked_s + h_s_ : 0.0;
+      if (hop.blocked_s < blocked_time_s_) return target.press_N;
+      hop.active = true;
+      hop.elapsed_s = 0.0;
+      hop.p_W_start = {X_WT.x_m, X_WT.y_m};
+      hop.direction = e_t >= 0 ? 1.0 : -1.0;
+    }
+    hop.elapsed_s += h_s_;
+    const double dx = X_WT.x_m - hop.p_W_start.x, dy = X_WT.y_m - hop.p_W_start.y;
+    const double along = hop.direction * (dx * tx + dy * ty);
+    if (along >= hop_length_m_ || hop.elapsed_s > 2.0) {  // over it (or it never got there)
+      hop = Hop{};
+      return target.press_N;
+    }
+    const double outward_m = -(dx * nx + dy * ny);
+    // spring toward hop_height_m outward (a negative press pulls the tip off the surface)
+    return std::clamp(k_t_ * (outward_m - hop_height_m_), -1.0, target.press_N);
+  }
+
+  // Largest angle between the normals of the distal link's contacts with the object (0 for one).
+  static double pad_contact_normal_spread_rad(const haptex_world_view& view, int f) {
+    double lo = 10.0, hi = -10.0;
+    for (int i = 0; i < view.num_contacts; ++i) {
+      const haptex_contact& c = view.contacts[i];
+      const haptex_body_ref* other = c.body_a.kind == HAPTEX_BODY_OBJECT   ? &c.body_b
+                                     : c.body_b.kind == HAPTEX_BODY_OBJECT ? &c.body_a
+                                                                           : nullptr;
+      if (!other || other->kind != HAPTEX_BODY_FINGER_LINK || other->finger != f ||
+          other->link != HAPTEX_JOINTS_PER_FINGER - 1 || c.normal_force_N <= 0.0)
+        continue;
+      const double a = std::atan2(c.n_W.y, c.n_W.x);
+      lo = std::min(lo, a);
+      hi = std::max(hi, a);
+    }
+    if (hi < lo) return 0.0;
+    const double spread = hi - lo;
+    return spread > 3.14159265358979323846 ? 2.0 * 3.14159265358979323846 - spread : spread;
   }
 
   double k_t_, k_hold_, d_, k_r_, d_r_, d_q_;
   double k_o_, d_o_, k_otheta_, d_otheta_, max_object_torque_Nm_, lift_m_;
   double mu_, cone_use_, max_squeeze_N_, palm_press_N_, max_hold_spring_N_, max_tangential_N_;
+  double hop_height_m_, hop_length_m_, blocked_time_s_;
+  double feature_spread_rad_ = 15.0 * 3.14159265358979323846 / 180.0;
   bool gravity_compensation_;
+  Hop hop_[2] = {};
+  double h_s_ = 0.0, last_time_s_ = -1.0;
   ex::PhaseLatch latch_{};
   double latched_[2][3] = {};
   double last_[2][3] = {};
@@ -283,6 +365,12 @@ const haptex_param_decl kParams[] = {
     number_param("max_hold_spring_force_N", 2.0, 0.0, 20.0, "N",
                  "phases 2/3: saturation of the holding tip's position spring"),
     number_param("max_tangential_force_N", 0.5, 0.0, 10.0, "N", "saturation of the tangential stiffness force"),
+    number_param("hop_height_m", 0.004, 0.0, 0.02, "m",
+                 "phases 2/3: a blocked moving tip lifts this far off the surface to cross the feature "
+                 "(0: never)"),
+    number_param("hop_length_m", 0.006, 0.0, 0.05, "m", "phases 2/3: how far along its path a hop carries the tip"),
+    number_param("blocked_time_s", 0.1, 0.0, 10.0, "s",
+                 "phases 2/3: the moving tip counts as blocked after this long saturated and stalled"),
     bool_param("gravity_compensation", true, "compensate the finger's own link weights"),
 };
 
