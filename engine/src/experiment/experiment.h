@@ -76,7 +76,7 @@ struct ExplorationConfig {
   double start_margin_deg = 10.0;         // accept a grasp at margin >= this; (stop, 90]
   double stop_margin_deg = 5.0;           // a phase ends for instability below this; [-90, 90)
   double workspace_limit_margin_deg = 1.0;  // a joint this close to a limit is "at the limit"; [0, 90)
-  int max_consecutive_bypasses = 2;       // [0, 100]
+  int max_consecutive_bypasses = 2;       // bypasses allowed since phase 1 last began; [0, 100]
   bool phase1_palm_contact = true;        // phase 1 keeps the object on the palm
   double stop_after_rotation_deg = 360.0; // end the trial once the object turned this far; (0, 36000]
   double max_phase1_rotation_deg = 60.0;  // phase 1 plans at most this much rotation; (0, 180]

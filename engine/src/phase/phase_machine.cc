@@ -295,7 +295,6 @@ PhaseStepOutput PhaseMachine::step(const PhaseMeasurement& m) {
     tr.to = nominal_next(phase_, config_.direction);
     tr.figure2_label = cycle_position(phase_, config_.direction) + 1;
     tr.reason = event_spec(event).nominal_reason;
-    counts_.consecutive_bypasses = 0;
   } else if (bypass_grasp_ok && bypass_budget_ok) {
     tr.to = bypass_target(phase_, config_.direction);
     tr.is_bypass = true;
@@ -311,8 +310,11 @@ PhaseStepOutput PhaseMachine::step(const PhaseMeasurement& m) {
     tr.reason = kNoStableGraspReason;
     tr.detail = !bypass_grasp_ok
                     ? "the next phase's grasp and the bypass target's grasp are both below m_start"
-                    : "max_consecutive_bypasses bypasses in a row without a nominal transition";
+                    : "max_consecutive_bypasses bypasses since phase 1 last ran (phases 2 and 3 alone do not turn the object)";
   }
+  // Only phase 1 turns the object: a return to it is progress and resets the bypass count
+  // (phases 2 and 3 alternating through bypasses, the object never turned, is not).
+  if (tr.to == ExplorationPhase::phase1) counts_.consecutive_bypasses = 0;
   last_transition_ = tr;
 
   if (tr.to == ExplorationPhase::terminated) {

@@ -33,8 +33,9 @@
 //   otherwise                                          → terminated, "no stable grasp within the
 //                                                         workspace"
 // A bypass is allowed when the bypass target's predicted grasp margin is ≥ m_start or not
-// evaluated (NaN), and fewer than max_consecutive_bypasses bypasses happened since the last
-// nominal transition (a nominal transition is progress and resets the count).
+// evaluated (NaN), and fewer than max_consecutive_bypasses bypasses happened since phase 1 last
+// began (only phase 1 turns the object: a return to it is progress and resets the count; phases
+// 2 and 3 alternating through bypasses while phase 1's grasp is never stable are not).
 //
 // Hysteresis (SCIENCE §3.4): accepting a grasp needs margin ≥ m_start (10°), ending a phase for
 // instability needs margin < m_stop (5°); a margin between the two neither starts nor stops.
@@ -112,8 +113,8 @@ struct PhaseMachineConfig {
   double phase_time_limit_s = 30.0;  // a phase ends after this long; (0, ∞]
   // A finger whose workspace margin is ≤ this counts as at its limit, rad; [0, π).
   double workspace_limit_margin_rad = 0.0;
-  // Bypasses allowed in a row without a nominal transition in between; [0, 100]. A bypass that
-  // would exceed it terminates the exploration instead.
+  // Bypasses allowed since phase 1 last began; [0, 100]. A bypass that would exceed it
+  // terminates the exploration instead.
   int max_consecutive_bypasses = 2;
   bool phase1_palm_contact = false;  // phase 1 keeps (optional) contact with the palm
 };
@@ -165,7 +166,7 @@ struct PhaseCounts {
                                                             // (the initial phase included)
   int transitions = 0;  // phase-to-phase transitions (termination excluded)
   int bypasses = 0;     // transitions ④
-  int consecutive_bypasses = 0;  // since the last nominal transition
+  int consecutive_bypasses = 0;  // since phase 1 last began
   // Returns to phase 1 after both phase 2 and phase 3 have run since phase 1 last started (or
   // since the start, when the exploration starts elsewhere).
   int cycles = 0;

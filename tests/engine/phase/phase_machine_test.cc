@@ -282,7 +282,7 @@ TEST(PhaseMachine, BypassClockwisePhase2SkipsPhase3) {
                "(transition 4)");
   EXPECT_STREQ(out.transition.detail, "the bypass target's grasp margin is at least m_start");
   EXPECT_EQ(drv.machine.counts().bypasses, 1);
-  EXPECT_EQ(drv.machine.counts().consecutive_bypasses, 1);
+  EXPECT_EQ(drv.machine.counts().consecutive_bypasses, 0);  // back in phase 1: the object turns again
   EXPECT_EQ(drv.machine.counts().cycles, 0);  // phase 3 never ran
 }
 
@@ -347,8 +347,10 @@ TEST(PhaseMachine, TerminatesWhenTheBypassGraspIsNotStableEither) {
   EXPECT_EQ(drv.machine.counts().transitions, 0);
 }
 
+// From phase 1, bypasses alone go 1 → 3 → 2 → 1: the third returns to phase 1, which is progress
+// (the object turns again), so a chain of bypasses can end the exploration for n ≤ 2.
 TEST(PhaseMachine, TerminatesAfterNConsecutiveBypassesWithoutProgress) {
-  for (const int n : {0, 1, 2, 3}) {
+  for (const int n : {0, 1, 2}) {
     PhaseMachineConfig cfg = config();
     cfg.max_consecutive_bypasses = n;
     Driver drv(cfg);
@@ -361,27 +363,39 @@ TEST(PhaseMachine, TerminatesAfterNConsecutiveBypassesWithoutProgress) {
     ASSERT_EQ(last.status, PhaseStepStatus::terminated) << "n " << n;
     EXPECT_STREQ(last.transition.reason, kNoStableGraspReason);
     EXPECT_STREQ(last.transition.detail,
-                 "max_consecutive_bypasses bypasses in a row without a nominal transition");
+                 "max_consecutive_bypasses bypasses since phase 1 last ran (phases 2 and 3 alone do not turn the object)");
     EXPECT_EQ(drv.machine.counts().bypasses, n);
   }
 }
 
-TEST(PhaseMachine, NominalTransitionIsProgressAndResetsTheBypassCount) {
-  Driver drv(config());  // default: 2 bypasses in a row
-  EXPECT_TRUE(drv.end_at_limit(5.0).transition.is_bypass);  // 1 → 3
-  EXPECT_TRUE(drv.end_at_limit(5.0).transition.is_bypass);  // 3 → 2
-  EXPECT_EQ(drv.machine.counts().consecutive_bypasses, 2);
-  const PhaseStepOutput forward = drv.end_at_limit(15.0);   // 2 → 3
-  EXPECT_FALSE(forward.transition.is_bypass);
-  EXPECT_EQ(forward.phase, P::phase3);
-  EXPECT_EQ(drv.machine.counts().consecutive_bypasses, 0);
-  EXPECT_TRUE(drv.end_at_limit(5.0).transition.is_bypass);  // 3 → 2
-  EXPECT_TRUE(drv.end_at_limit(5.0).transition.is_bypass);  // 2 → 1
-  EXPECT_FALSE(drv.machine.terminated());
-  EXPECT_EQ(drv.machine.counts().bypasses, 4);
-  // 1 → (3 skipped: bypasses 1→3 and 3→2, forward 2→3, bypasses 3→2, 2→1): phases 2 and 3 both
-  // ran before the return to phase 1, so that is one cycle
-  EXPECT_EQ(drv.machine.counts().cycles, 1);
+TEST(PhaseMachine, OnlyAReturnToPhase1ResetsTheBypassCount) {
+  {
+    Driver drv(config());  // default: 2 bypasses
+    EXPECT_TRUE(drv.end_at_limit(5.0).transition.is_bypass);  // 1 → 3
+    EXPECT_EQ(drv.machine.counts().consecutive_bypasses, 1);
+    const PhaseStepOutput back = drv.end_at_limit(15.0);      // 3 → 1 (nominal): the object turns again
+    EXPECT_FALSE(back.transition.is_bypass);
+    EXPECT_EQ(back.phase, P::phase1);
+    EXPECT_EQ(drv.machine.counts().consecutive_bypasses, 0);
+    EXPECT_TRUE(drv.end_at_limit(5.0).transition.is_bypass);  // 1 → 3
+    EXPECT_TRUE(drv.end_at_limit(5.0).transition.is_bypass);  // 3 → 2
+    EXPECT_FALSE(drv.machine.terminated());
+    EXPECT_EQ(drv.machine.counts().bypasses, 3);
+  }
+  {
+    // phases 2 and 3 alternating (2 → 3 nominal, 3 → 2 bypassing phase 1, whose grasp is never
+    // stable) do not turn the object: a nominal transition between them is no progress
+    Driver drv(config());
+    EXPECT_TRUE(drv.end_at_limit(5.0).transition.is_bypass);  // 1 → 3
+    EXPECT_TRUE(drv.end_at_limit(5.0).transition.is_bypass);  // 3 → 2
+    const PhaseStepOutput forward = drv.end_at_limit(15.0);   // 2 → 3
+    EXPECT_FALSE(forward.transition.is_bypass);
+    EXPECT_EQ(forward.phase, P::phase3);
+    EXPECT_EQ(drv.machine.counts().consecutive_bypasses, 2);
+    const PhaseStepOutput last = drv.end_at_limit(5.0);       // 3 → 2 would be the third
+    EXPECT_EQ(last.status, PhaseStepStatus::terminated);
+    EXPECT_STREQ(last.transition.reason, kNoStableGraspReason);
+  }
 }
 
 // SCIENCE §3.4: a margin oscillating between 6° and 9° neither accepts a new grasp (< 10°)
