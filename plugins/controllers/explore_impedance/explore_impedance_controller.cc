@@ -375,7 +375,7 @@ const haptex_param_decl kParams[] = {
 };
 
 const haptex_plugin_descriptor kExploreImpedance = haptex::plugin::describe<ExploreImpedanceController>(
-    "haptex.controller.explore_impedance", "0.2.0",
+    "haptex.controller.explore_impedance", "0.3.0",
     "exploration cycle: object impedance through the grasp matrix in phase 1, fingertip impedance in "
     "phases 2 and 3",
     kParams);
