@@ -13,8 +13,8 @@ namespace {
 constexpr double kPivotTolerance = 1e-11;
 constexpr double kFeasibilityTolerance = 1e-12;
 
-using Tableau = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor,
-                              kSimplexMaxRows + 1, kSimplexMaxCols + kSimplexMaxRows + 1>;
+// row length of the tableau: [A | I | b], padded to an even count
+constexpr int kTableauStride = (kSimplexMaxCols + kSimplexMaxRows + 1 + 1) / 2 * 2;
 
 }  // namespace
 
@@ -33,27 +33,34 @@ SimplexResult find_nonnegative_solution(const SimplexMatrix& A, const SimplexRhs
     return result;
   }
 
-  // tableau [A | I | b] with rows flipped so that b ≥ 0; last row holds the reduced costs
+  // tableau [A | I | b] with rows flipped so that b >= 0; last row holds the reduced costs.
+  // Row-major and contiguous (each pivot works on whole rows); every entry gets exactly the
+  // arithmetic of the former Eigen expressions (T.row(i) -= f * T.row(leave) and so on), so the
+  // pivot sequence and the basis are bit for bit the same.
   const Eigen::Index rhs = n + m;
-  Tableau T = Tableau::Zero(m + 1, n + m + 1);
+  const Eigen::Index width = n + m + 1;
+  alignas(16) double T[kSimplexMaxRows + 1][kTableauStride];
+  for (Eigen::Index i = 0; i <= m; ++i)
+    for (Eigen::Index j = 0; j < width; ++j) T[i][j] = 0.0;
   Eigen::Matrix<Eigen::Index, Eigen::Dynamic, 1, Eigen::ColMajor, kSimplexMaxRows, 1> basis(m);
   for (Eigen::Index i = 0; i < m; ++i) {
     const double sign = b(i) < 0.0 ? -1.0 : 1.0;
-    T.row(i).head(n) = sign * A.row(i);
-    T(i, n + i) = 1.0;
-    T(i, rhs) = sign * b(i) / b_scale;
+    for (Eigen::Index j = 0; j < n; ++j) T[i][j] = sign * A(i, j);
+    T[i][n + i] = 1.0;
+    T[i][rhs] = sign * b(i) / b_scale;
     basis(i) = n + i;
   }
   // phase-1 cost: the sum of the artificials, priced out of the starting basis
-  for (Eigen::Index i = 0; i < m; ++i) T.row(m) -= T.row(i);
-  for (Eigen::Index i = 0; i < m; ++i) T(m, n + i) = 0.0;
+  for (Eigen::Index i = 0; i < m; ++i)
+    for (Eigen::Index j = 0; j < width; ++j) T[m][j] -= T[i][j];
+  for (Eigen::Index i = 0; i < m; ++i) T[m][n + i] = 0.0;
 
   // pivot with Bland's rule until no reduced cost is negative
   const int max_iterations = 50 * static_cast<int>(n + m + 1);
   for (;;) {
     Eigen::Index enter = -1;
     for (Eigen::Index j = 0; j < n + m; ++j) {
-      if (T(m, j) < -kPivotTolerance) {
+      if (T[m][j] < -kPivotTolerance) {
         enter = j;
         break;
       }
@@ -66,9 +73,9 @@ SimplexResult find_nonnegative_solution(const SimplexMatrix& A, const SimplexRhs
     Eigen::Index leave = -1;
     double best_ratio = std::numeric_limits<double>::infinity();
     for (Eigen::Index i = 0; i < m; ++i) {
-      if (T(i, enter) > kPivotTolerance) {
+      if (T[i][enter] > kPivotTolerance) {
         // smallest ratio; ties go to the smallest basic variable index (Bland)
-        const double ratio = T(i, rhs) / T(i, enter);
+        const double ratio = T[i][rhs] / T[i][enter];
         if (leave < 0 || ratio < best_ratio - 1e-15) {
           leave = i;
           best_ratio = ratio;
@@ -80,9 +87,15 @@ SimplexResult find_nonnegative_solution(const SimplexMatrix& A, const SimplexRhs
     }
     if (leave < 0) break;  // unbounded direction: cannot happen in phase 1 (cost bounded below)
     // pivot on (leave, enter)
-    T.row(leave) /= T(leave, enter);
+    double* const pivot_row = T[leave];
+    const double pivot = pivot_row[enter];
+    for (Eigen::Index j = 0; j < width; ++j) pivot_row[j] /= pivot;
     for (Eigen::Index i = 0; i <= m; ++i) {
-      if (i != leave && T(i, enter) != 0.0) T.row(i) -= T(i, enter) * T.row(leave);
+      if (i == leave) continue;
+      const double f = T[i][enter];
+      if (f == 0.0) continue;
+      double* const row = T[i];
+      for (Eigen::Index j = 0; j < width; ++j) row[j] -= f * pivot_row[j];
     }
     basis(leave) = enter;
     ++result.iterations;

@@ -27,6 +27,7 @@ struct LpProblem {
 
 struct LpOutcome {
   bool feasible = false;
+  bool has_forces = true;  // false: feasibility inferred from a solved point, forces not known
   std::array<ContactForce2, kMaxGraspContacts> forces{};
 };
 
@@ -130,14 +131,48 @@ FrictionMargin friction_margin(std::span<const GraspContact> contacts, const Obj
   out.valid = true;
   out.num_contacts = static_cast<int>(contacts.size());
 
+  // Feasibility at δ through what is already known: every δ at or below a solved feasible point
+  // is feasible, every δ at or above a solved infeasible one is not. Without a warm start the
+  // bisection never asks about such a point (except δ = α_max = 0, the same LP as δ = 0), so
+  // this changes nothing; with one, the warm points decide the bisection's path down to their
+  // bracket (FrictionMarginWarmStart).
+  double known_feasible_rad = -kInf;  // largest δ solved feasible, with its outcome
+  LpOutcome known_feasible_outcome;
+  double known_infeasible_rad = kInf;  // smallest δ solved infeasible
   auto solve = [&](double delta_rad) {
+    LpOutcome o;
+    if (delta_rad == known_feasible_rad) return known_feasible_outcome;
+    if (delta_rad < known_feasible_rad) {
+      o.feasible = true;
+      o.has_forces = false;  // solved below if this point ends as lo
+      return o;
+    }
+    if (delta_rad >= known_infeasible_rad) return o;
     ++out.lp_solves;
-    return feasible_at(p, delta_rad);
+    o = feasible_at(p, delta_rad);
+    if (o.feasible) {
+      known_feasible_rad = delta_rad;
+      known_feasible_outcome = o;
+    } else {
+      known_infeasible_rad = delta_rad;
+    }
+    return o;
+  };
+  FrictionMarginWarmStart* const warm = options.warm_start;
+  const bool warm_usable = warm != nullptr && warm->valid && warm->tolerance_rad == options.tolerance_rad &&
+                           warm->alpha_max_rad == alpha_max_rad;
+  // the last bracket's points, when they are points of the bisection about to run
+  auto probe_warm = [&](bool root_feasible) {
+    if (!warm_usable || warm->root_feasible != root_feasible) return;
+    solve(warm->lo_rad);
+    if (warm->hi_rad != warm->lo_rad) solve(warm->hi_rad);
   };
 
   // bracket δ*: feasible at lo, infeasible at hi
   double lo_rad = 0.0;
   double hi_rad = 0.0;
+  bool root_feasible = true;
+  probe_warm(true);  // points of [0, α_max]: they decide δ = 0 only when one is feasible
   LpOutcome at_lo = solve(0.0);
   if (at_lo.feasible) {
     const LpOutcome frictionless = solve(alpha_max_rad);
@@ -148,6 +183,8 @@ FrictionMargin friction_margin(std::span<const GraspContact> contacts, const Obj
       hi_rad = alpha_max_rad;
     }
   } else {
+    root_feasible = false;
+    probe_warm(false);
     lo_rad = alpha_max_rad - kWidestHalfAngleRad;
     at_lo = solve(lo_rad);
     if (!at_lo.feasible) {  // no friction suffices
@@ -155,6 +192,7 @@ FrictionMargin friction_margin(std::span<const GraspContact> contacts, const Obj
       out.mu_required = kInf;
       out.margin_rad = -kInf;
       for (auto& f : out.forces) f = ContactForce2{};
+      if (warm) warm->valid = false;
       return out;
     }
     hi_rad = 0.0;
@@ -172,6 +210,11 @@ FrictionMargin friction_margin(std::span<const GraspContact> contacts, const Obj
       hi_rad = mid_rad;
     }
   }
+  if (!at_lo.has_forces) {  // lo was decided by a warm point: its forces come from its own LP
+    ++out.lp_solves;
+    at_lo = feasible_at(p, lo_rad);
+  }
+  if (warm) *warm = FrictionMarginWarmStart{true, root_feasible, alpha_max_rad, options.tolerance_rad, lo_rad, hi_rad};
 
   out.margin_rad = lo_rad;
   out.feasible = lo_rad >= 0.0;

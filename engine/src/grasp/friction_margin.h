@@ -40,6 +40,24 @@ struct ObjectWrench {
 // Gravity on the object as an external wrench about R: f = m g, τ = (p_WCm − p_WR) × f.
 ObjectWrench gravity_wrench(double mass_kg, Vec2 gravity_W_m_s2, Vec2 p_WCm_m, Vec2 p_WR_m);
 
+// Warm start for a sequence of margins of one slowly changing grasp (the exploration evaluates
+// each phase's grasp every few ticks). It keeps the last call's final bisection bracket; the next
+// call solves the LPs at those two points first, and every bisection point at or below a point
+// found feasible (at or above one found infeasible) is then decided without its LP. Feasibility
+// is monotone in δ (eroded cones are nested), and the bisection only ever asks about points of
+// its own grid, so the answer, the forces and the bracket are those of the cold bisection — as
+// long as the LP's own answer is monotone on that grid, i.e. its rounding-level uncertainty
+// about feasibility (~1e-11 rad) stays below the grid spacing (the tolerance). Only a call with
+// the same tolerance, the same largest cone and the same starting bracket uses the points.
+struct FrictionMarginWarmStart {
+  bool valid = false;
+  bool root_feasible = true;  // the bisection started from [0, atan μ_max] (else [δ_min, 0])
+  double alpha_max_rad = 0.0;
+  double tolerance_rad = 0.0;
+  double lo_rad = 0.0;  // the last call's final bracket
+  double hi_rad = 0.0;
+};
+
 struct FrictionMarginOptions {
   double f_min_N = 0.0;  // lower bound on every normal force; [0, f_max_N]
   double f_max_N = std::numeric_limits<double>::infinity();  // upper bound; (0, ∞]
@@ -47,6 +65,9 @@ struct FrictionMarginOptions {
   double rho_m = 0.02;   // characteristic length scaling the torque row (conditioning only;
                          // the answer does not depend on it); > 0
   double tolerance_rad = 1e-12;  // bisection stops when the bracket on δ is this narrow; > 0
+  // optional warm start (read, then overwritten with this call's bracket); use it only with a
+  // tolerance well above 1e-11 rad (see FrictionMarginWarmStart)
+  FrictionMarginWarmStart* warm_start = nullptr;
 };
 
 struct FrictionMargin {
