@@ -498,6 +498,9 @@ function events() {
   const detail = (e) => {
     if (e.event === "phase_transition") return (e.from || "") + " → " + (e.to || "") + (e.reason ? ": " + e.reason : "") + (e.bypass ? " (bypass)" : "") +
       (finite(e.hold_margin_deg) ? " · hold margin " + fmt(e.hold_margin_deg, 3) + "°" : "") + (finite(e.next_grasp_margin_deg) ? " · next " + fmt(e.next_grasp_margin_deg, 3) + "°" : "");
+    if (e.event === "stick_slip")
+      return e.finger + " finger · force drop " + fmt(Math.abs(e.drop_N), 3) + " N" +
+        (finite(e.frequency_Hz) ? " · " + fmt(e.frequency_Hz, 3) + " Hz" : "") + (finite(e.normal_N) ? " · normal " + fmt(e.normal_N, 3) + " N" : "");
     if (e.finger) return e.finger + " finger";
     return [e.status, e.reason, e.detail].filter((x) => x).join(": ");
   };

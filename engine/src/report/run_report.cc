@@ -909,8 +909,11 @@ json events_json(const Inputs& in) {
     for (const char* k : {"from", "to", "reason", "finger", "status", "detail", "end_event"})
       if (e.contains(k) && e[k].is_string() && !e[k].get<std::string>().empty()) j[k] = e[k];
     if (e.contains("bypass") && e["bypass"].is_boolean()) j["bypass"] = e["bypass"];
-    for (const char* k : {"hold_margin_deg", "next_grasp_margin_deg"})
+    for (const char* k : {"hold_margin_deg", "next_grasp_margin_deg", "drop_N", "frequency_Hz", "normal_N"})
       if (e.contains(k) && e[k].is_number()) j[k] = num(e[k].get<double>(), 4);
+    // stick_slip lines name the finger by index (0 left, 1 right)
+    if (kind == "stick_slip" && e.contains("finger") && e["finger"].is_number_integer())
+      j["finger"] = e["finger"].get<int>() == 0 ? "left" : "right";
     out.push_back(std::move(j));
     if (out.size() >= 5000) break;  // a pathological log: the rest is in events.jsonl
   }
