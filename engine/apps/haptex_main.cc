@@ -12,6 +12,8 @@
 #include "core/errors.h"
 #include "experiment/experiment.h"
 #include "geometry/mesh.h"
+#include "kinematics/placement.h"
+#include "objects/objects.h"
 #include "plugin_host/plugin_host.h"
 #include "report/report.h"
 #include "runner/trial.h"
@@ -176,6 +178,67 @@ std::string yaml_quote(const std::string& s) {
   return out + "\"";
 }
 
+struct PlaceOptions {
+  std::string experiment;
+  std::vector<std::string> sets;
+  double below_deg = 10.0;       // contact normal this far below horizontal (a lifting grasp)
+  double window_deg = 30.0;      // contact normals considered around that direction
+  double preload_mm = 0.5;       // pad centre this far inside the surface
+  double min_margin_deg = 40.0;  // prefer placements with every joint this far inside its limits
+  double spacing_mm = 0.2;       // contour sample spacing
+};
+
+// Initial joint angles that put both fingertips on the object's true cross-section (IK within
+// the joint limits, kinematics/placement.h), printed as the experiment's hand keys. Exit 4 when
+// a finger cannot reach the object.
+int cmd_place(const PlaceOptions& o) {
+  if (!(o.window_deg > 0.0 && o.window_deg <= 180.0)) throw UsageError("--window-deg must be in (0, 180]");
+  if (!(o.preload_mm >= 0.0 && o.preload_mm <= 10.0)) throw UsageError("--preload-mm must be in [0, 10]");
+  if (!(o.min_margin_deg >= 0.0 && o.min_margin_deg <= 90.0)) throw UsageError("--min-margin-deg must be in [0, 90]");
+  if (!(o.spacing_mm > 0.0 && o.spacing_mm <= 5.0)) throw UsageError("--spacing-mm must be in (0, 5]");
+  const ExperimentConfig cfg = load_experiment(o.experiment, o.sets);
+  const ObjectConfig& obj = cfg.scene.object;
+  const TrueContour contour = true_contour(obj, 1e-3 * o.spacing_mm);
+  const double c = std::cos(obj.X_WO.theta_rad), sn = std::sin(obj.X_WO.theta_rad);
+  std::vector<Vec2> points_W, normals_W;
+  for (std::size_t i = 0; i < contour.points_O.size(); ++i) {
+    const Vec2 q = contour.points_O[i], m = contour.normals_O[i];
+    points_W.push_back({obj.X_WO.x_m + c * q.x - sn * q.y, obj.X_WO.y_m + sn * q.x + c * q.y});
+    normals_W.push_back({c * m.x - sn * m.y, sn * m.x + c * m.y});
+  }
+  std::printf("# haptex place %s: both pads %.2f mm into the object's section at z = 0, facing it\n",
+              o.experiment.c_str(), o.preload_mm);
+  std::printf("hand:\n");
+  bool all_found = true;
+  for (int side = 0; side < 2; ++side) {
+    const FingerConfig& fc = side == 0 ? cfg.scene.hand.left : cfg.scene.hand.right;
+    TipPlacementOptions po;
+    const double e = deg_to_rad(-o.below_deg);
+    po.preferred_normal_W = side == 0 ? Vec2{-std::cos(e), std::sin(e)} : Vec2{std::cos(e), std::sin(e)};
+    po.max_normal_deviation_deg = o.window_deg;
+    po.preload_m = 1e-3 * o.preload_mm;
+    po.min_joint_margin_deg = o.min_margin_deg;
+    const TipPlacement r = place_tip_on_contour(finger_state_at_mid_range(fc), points_W, normals_W, po);
+    const char* name = side == 0 ? "left" : "right";
+    if (!r.found) {
+      std::fprintf(stderr,
+                   "haptex place: the %s finger reaches no point of the object's section within %g deg of its "
+                   "preferred contact normal (%d candidates); move its base (hand.%s.base_W) or the object, or "
+                   "widen --window-deg\n",
+                   name, o.window_deg, r.candidates, name);
+      all_found = false;
+      continue;
+    }
+    std::printf("  %s:\n    initial_joint_deg: [%.17g, %.17g, %.17g]\n", name, rad_to_deg(r.ik.q_rad[0]),
+                rad_to_deg(r.ik.q_rad[1]), rad_to_deg(r.ik.q_rad[2]));
+    std::printf("    # contact at (%.2f, %.2f) mm, normal %.1f deg from the preferred one, joints >= %.1f deg "
+                "inside their limits%s\n",
+                1e3 * r.contact_W.x, 1e3 * r.contact_W.y, r.normal_deviation_deg, r.joint_margin_deg,
+                r.joint_margin_deg < o.min_margin_deg ? " (less than --min-margin-deg)" : "");
+  }
+  return all_found ? 0 : kExitMissingInput;
+}
+
 // Checks a mesh, prints what it found and writes an object file for it. Exit 4 for unusable input.
 int cmd_import_mesh(ImportMeshOptions o) {
   namespace fs = std::filesystem;
@@ -307,6 +370,16 @@ int main(int argc, char** argv) {
   import_mesh->add_option("--collision", mesh_options.collision, "hull, decomposition or file:<convex pieces OBJ>");
   import_mesh->add_option("--mass", mesh_options.mass_kg, "mass in kg (default volume x 1000 kg/m^3)");
   import_mesh->add_option("--friction", mesh_options.friction, "friction_static and friction_kinetic (default 1)");
+  PlaceOptions place_options;
+  CLI::App* place = app.add_subcommand(
+      "place", "print initial joint angles that put both fingertips on the experiment's object (IK within the joint limits)");
+  place->add_option("experiment", place_options.experiment, "experiment file (YAML)")->required();
+  place->add_option("--set", place_options.sets, "override a key: --set key.path=value (repeatable)");
+  place->add_option("--below-deg", place_options.below_deg, "contact normal this far below horizontal (default 10)");
+  place->add_option("--window-deg", place_options.window_deg, "contact normals considered around it (default 30)");
+  place->add_option("--preload-mm", place_options.preload_mm, "pad centre this far inside the surface (default 0.5)");
+  place->add_option("--min-margin-deg", place_options.min_margin_deg, "prefer joints this far inside their limits (default 40)");
+  place->add_option("--spacing-mm", place_options.spacing_mm, "contour sample spacing (default 0.2)");
   ReportOptions report_options;
   CLI::App* report_cmd = app.add_subcommand("report", "(re)build report.html of a run directory or sweep.html of a sweep directory");
   report_cmd->add_option("dir", report_options.dir, "run directory or sweep directory")->required();
@@ -326,6 +399,7 @@ int main(int argc, char** argv) {
   try {
     if (run->parsed()) return cmd_run(experiment_path, sets, seed, out_dir, !no_report);
     if (report_cmd->parsed()) return cmd_report(report_options);
+    if (place->parsed()) return cmd_place(place_options);
     if (validate->parsed()) return cmd_validate(experiment_path, sets);
     if (sweep.parsed()) return sweep.run();
     if (import_mesh->parsed()) return cmd_import_mesh(mesh_options);

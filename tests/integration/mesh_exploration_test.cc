@@ -39,24 +39,6 @@ nlohmann::json run_summary(const std::string& object, const std::string& extra =
   return s;
 }
 
-// The finger state the world reports for a finger config (world.cc), at mid-range.
-haptex_finger_state finger_state_of(const FingerConfig& fc) {
-  haptex_finger_state s{};
-  s.X_WB = {fc.base_W.x_m, fc.base_W.y_m, fc.base_W.theta_rad};
-  for (int j = 0; j < 3; ++j) {
-    s.link_length_m[j] = fc.link_lengths_m[j];
-    s.link_mass_kg[j] = fc.link_masses_kg[j];
-    s.link_com_m[j] = 0.5 * fc.link_lengths_m[j];
-    s.q_min_rad[j] = deg_to_rad(fc.joint_min_deg[j]);
-    s.q_max_rad[j] = deg_to_rad(fc.joint_max_deg[j]);
-    s.q_rad[j] = 0.5 * (s.q_min_rad[j] + s.q_max_rad[j]);
-  }
-  s.tip_shape = fc.tip.shape == TipShape::round ? HAPTEX_TIP_ROUND : HAPTEX_TIP_FLAT;
-  s.tip_radius_m = fc.tip.shape == TipShape::round ? fc.tip.radius_m : 0.0;
-  s.tip_offset_m = fc.tip.thickness_m;
-  s.tip_half_width_m = fc.tip.half_width_m;
-  return s;
-}
 
 // Both pads start on the true section (0.5 mm preload, facing the surface), joints inside limits:
 // the shipped angles are what the placement gives (0.2 mm samples, margin ≥ 40° preferred,
@@ -76,7 +58,7 @@ TEST(MeshExploration, InitialJointsPutBothPadsOnTheTrueSection) {
     }
     for (int side = 0; side < 2; ++side) {
       const FingerConfig& fc = side == 0 ? cfg.scene.hand.left : cfg.scene.hand.right;
-      const haptex_finger_state f = finger_state_of(fc);
+      const haptex_finger_state f = finger_state_at_mid_range(fc);
       TipPlacementOptions o;
       const double e = deg_to_rad(-10.0);
       o.preferred_normal_W = side == 0 ? Vec2{-std::cos(e), std::sin(e)} : Vec2{std::cos(e), std::sin(e)};
@@ -139,6 +121,35 @@ TEST(MeshExploration, MustardBottleIsNotTurnedByPhaseOne) {
   EXPECT_LT(std::abs(s["object_rotation_deg"].get<double>()), 15.0) << s.dump(2);
   EXPECT_GE(s["bypass_count"].get<int>(), 1);
   EXPECT_EQ(s["cycles"].get<int>(), 0);
+}
+
+}  // namespace
+}  // namespace haptex::test
+
+namespace haptex::test {
+namespace {
+
+// `haptex place` is how a user gets those angles for a new object: it prints the hand keys, the
+// same numbers the shipped experiment holds; an object out of reach is exit 4 naming the finger.
+TEST(PlaceCommand, PrintsTheShippedInitialJointsAndRefusesAnUnreachableObject) {
+  const CommandResult r = run_command(kHaptex + " place " + experiment("tomato_soup_can"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const ExperimentConfig cfg = load_experiment(experiment("tomato_soup_can"));
+  for (const FingerConfig* fc : {&cfg.scene.hand.left, &cfg.scene.hand.right}) {
+    const std::string key = "initial_joint_deg: [";
+    const size_t at = r.output.find(key, fc == &cfg.scene.hand.left ? 0 : r.output.find("right:"));
+    ASSERT_NE(at, std::string::npos) << r.output;
+    std::istringstream in(r.output.substr(at + key.size()));
+    for (int j = 0; j < 3; ++j) {
+      double v = 0;
+      char sep = 0;
+      in >> v >> sep;
+      EXPECT_NEAR(v, fc->initial_joint_deg[j], 1e-9) << r.output;
+    }
+  }
+  const CommandResult far = run_command(kHaptex + " place " + experiment("tomato_soup_can") + " --set object.X_WO.x_m=0.3");
+  EXPECT_EQ(far.exit_code, 4) << far.output;
+  EXPECT_NE(far.output.find("the left finger reaches no point"), std::string::npos) << far.output;
 }
 
 }  // namespace

@@ -19,6 +19,24 @@ double joint_margin_rad(const haptex_finger_state& f, const std::array<double, 3
 
 }  // namespace
 
+haptex_finger_state finger_state_at_mid_range(const FingerConfig& fc) {
+  haptex_finger_state s{};
+  s.X_WB = {fc.base_W.x_m, fc.base_W.y_m, fc.base_W.theta_rad};
+  for (int j = 0; j < 3; ++j) {
+    s.link_length_m[j] = fc.link_lengths_m[j];
+    s.link_mass_kg[j] = fc.link_masses_kg[j];
+    s.link_com_m[j] = 0.5 * fc.link_lengths_m[j];
+    s.q_min_rad[j] = deg_to_rad(fc.joint_min_deg[j]);
+    s.q_max_rad[j] = deg_to_rad(fc.joint_max_deg[j]);
+    s.q_rad[j] = 0.5 * (s.q_min_rad[j] + s.q_max_rad[j]);
+  }
+  s.tip_shape = fc.tip.shape == TipShape::round ? HAPTEX_TIP_ROUND : HAPTEX_TIP_FLAT;
+  s.tip_radius_m = fc.tip.shape == TipShape::round ? fc.tip.radius_m : 0.0;
+  s.tip_offset_m = fc.tip.thickness_m;
+  s.tip_half_width_m = fc.tip.half_width_m;
+  return s;
+}
+
 TipPlacement place_tip_on_contour(const haptex_finger_state& finger, const std::vector<Vec2>& points_W,
                                   const std::vector<Vec2>& normals_W, const TipPlacementOptions& options) {
   if (points_W.empty() || points_W.size() != normals_W.size())

@@ -41,6 +41,10 @@ struct TipPlacement {
   int candidates = 0;                 // samples within max_normal_deviation_deg
 };
 
+// The finger state the world reports for a finger config (as world.cc builds it), with every
+// joint at the middle of its range: the start the placement's IK searches from.
+haptex_finger_state finger_state_at_mid_range(const FingerConfig& finger);
+
 // Tries every contour sample (points and outward unit normals in W, same length) within the
 // normal window, solving the tip IK for X_WT = {p − preload·n, atan2(−n)} from the finger's
 // current joint angles (finger.q_rad, e.g. mid-range). Deterministic; O(samples × IK).
