@@ -52,6 +52,9 @@ TEST(Exploration, BallTurnsAFullRevolutionWithoutLosingTheGrasp) {
 
   int transitions = 0;
   for (const nlohmann::json& e : read_events(dir + "/events.jsonl")) {
+    // every phase is planned to end in a grasp the model predicts stable (measured: 27-45 deg)
+    if (e["event"] == "phase_start")
+      EXPECT_GE(e["predicted_final_margin_deg"].get<double>(), 10.0) << e.dump();
     if (e["event"] != "phase_transition") continue;
     ++transitions;
     EXPECT_FALSE(e["reason"].get<std::string>().empty());

@@ -379,7 +379,10 @@ class Explorer {
     const Vec2 p = sensed_.palm_touch ? sensed_.p_WC_palm : Vec2{c_.x, view_.palm_top_y_m};
     return GraspContact{p, Vec2{0, 1}, e_.planner_mu};
   }
-  double margin_of(std::span<const GraspContact> contacts, Vec2 extra_force_W, Vec2 extra_at_W) const {
+  // warm start of each phase's grasp margin (the same margins, fewer LPs: friction_margin.h)
+  mutable std::array<FrictionMarginWarmStart, 3> margin_warm_{};
+  double margin_of(std::span<const GraspContact> contacts, Vec2 extra_force_W, Vec2 extra_at_W,
+                   FrictionMarginWarmStart* warm = nullptr) const {
     ObjectWrench w = gravity_wrench(mass_, Vec2{view_.gravity_W_m_s2.x, view_.gravity_W_m_s2.y}, c_, c_);
     w.f_W_N = add(w.f_W_N, extra_force_W);
     w.tau_R_Nm += cross(sub(extra_at_W, c_), extra_force_W);
@@ -388,6 +391,7 @@ class Explorer {
     opt.p_WR_m = c_;
     opt.rho_m = R_;
     opt.tolerance_rad = 1e-6;
+    opt.warm_start = warm;
     const FrictionMargin m = friction_margin(contacts, w, opt);
     if (!m.valid) return kNoGraspMargin_rad;
     return std::max(m.margin_rad, kNoGraspMargin_rad);
@@ -400,7 +404,7 @@ class Explorer {
       GraspContact cs[4];
       int n = add_tip_grasp_contacts(0, cs);
       n += add_tip_grasp_contacts(1, cs + n);
-      return margin_of(std::span<const GraspContact>(cs, static_cast<size_t>(n)), Vec2{}, c_);
+      return margin_of(std::span<const GraspContact>(cs, static_cast<size_t>(n)), Vec2{}, c_, &margin_warm_[0]);
     }
     if (!palm_enabled_) return kNoGraspMargin_rad;
     const int holder = phase == ExplorationPhase::phase2 ? 0 : 1;
@@ -415,7 +419,38 @@ class Explorer {
                            : scale(n_out_[mover], -e_.normal_force_N);
       at = p_WC_[mover];
     }
-    return margin_of(std::span<const GraspContact>(cs, static_cast<size_t>(n)), push, at);
+    return margin_of(std::span<const GraspContact>(cs, static_cast<size_t>(n)), push, at,
+                     &margin_warm_[static_cast<size_t>(phase)]);
+  }
+
+  // The holding grasp's margin at the end of the planned motion, on the model: in phase 1 both
+  // contacts rolled by the planned rotation (a round pad's contact moves round the model by
+  // Δθ·R/(R + r), a flat pad's stays), in phases 2/3 with the moving finger's nominal push at its
+  // planned final contact. Feeds the phase machine's predicted loss of stability.
+  double predicted_final_margin(ExplorationPhase phase, double planned_rotation_rad,
+                                double final_contact_angle_O_rad) const {
+    if (phase == ExplorationPhase::phase1) {
+      if (!in_contact_[0] || !in_contact_[1]) return kNoGraspMargin_rad;
+      GraspContact cs[2];
+      for (int f = 0; f < 2; ++f) {
+        const haptex_finger_state& finger = view_.fingers[f];
+        const Vec2 d = sub(p_WC_[f], c_);
+        double a = std::atan2(d.y, d.x);
+        if (finger.tip_shape == HAPTEX_TIP_ROUND && finger.tip_radius_m > 0)
+          a += planned_rotation_rad * R_ / (R_ + finger.tip_radius_m);
+        cs[f] = GraspContact{add(c_, scale(unit_at(a), R_)), scale(unit_at(a), -1.0), e_.planner_mu};
+      }
+      return margin_of(cs, Vec2{}, c_);
+    }
+    if (!palm_enabled_) return kNoGraspMargin_rad;
+    const int holder = phase == ExplorationPhase::phase2 ? 0 : 1;
+    if (!in_contact_[holder]) return kNoGraspMargin_rad;
+    GraspContact cs[3];
+    int n = add_tip_grasp_contacts(holder, cs);
+    cs[n++] = palm_grasp_contact();
+    const Vec2 u = unit_at(final_contact_angle_O_rad + theta_est_);
+    return margin_of(std::span<const GraspContact>(cs, static_cast<size_t>(n)), scale(u, -e_.normal_force_N),
+                     add(c_, scale(u, R_)));
   }
 
   // ---- workspace: joint margins, and the pad's own extent (a contact at the pad's edge)
@@ -614,6 +649,7 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
   uint64_t phase_index = 0;
   bool need_plan = true;
   bool acquired = false;
+  double predicted_margin_rad = kNaN;  // the holding grasp at the end of the planned motion
   int stalled_phase1s = 0;  // consecutive phase 1s that could plan (almost) no rotation
   bool stalled = false;
   std::array<double, 3> margins_now{kNoGraspMargin_rad, kNoGraspMargin_rad, kNoGraspMargin_rad};  // hold, next, bypass
@@ -722,6 +758,7 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
       margins_now[2] = x.grasp_margin(bypass, false);
     }
     m.hold_margin_rad = margins_now[0];
+    m.predicted_hold_margin_rad = predicted_margin_rad;
     m.next_grasp_margin_rad = margins_now[1];
     m.bypass_grasp_margin_rad = margins_now[2];
     const double t_in_phase = view.time_s - phase_start_time;
@@ -874,10 +911,12 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
                                          std::abs(move_pad_offset_m));
         move_duration_s = plan.contact_speed_m_s > 0 ? travel_m / plan.contact_speed_m_s : 0.0;
       }
+      predicted_margin_rad = x.predicted_final_margin(out.phase, plan.object_rotation_rad, plan.final_contact_angle_O_rad);
       events.write(event_json(view, "phase_start",
                               {{"phase", to_string(out.phase)},
                                {"phase_index", phase_index},
                                {"planned_rotation_deg", rad_to_deg(plan.object_rotation_rad)},
+                               {"predicted_final_margin_deg", finite_or_null(rad_to_deg(predicted_margin_rad))},
                                {"planned_rotation_rate_deg_s", rad_to_deg(plan.object_rotation_rate_rad_s)},
                                {"start_contact_angle_O_deg", rad_to_deg(pin.start_contact_angle_O_rad)},
                                {"final_contact_angle_O_deg", rad_to_deg(plan.final_contact_angle_O_rad)},
