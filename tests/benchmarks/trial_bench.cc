@@ -18,7 +18,9 @@
 //                                both with their tactile.csv rows written, on a held-ball view.
 //   TimeseriesRow                one timeseries.csv row of the hold trial's width.
 //   ArcFit50                     one 50-point arc fit (engine/src/estimation).
-//   GraspMargin                  one friction margin as the exploration computes it.
+//   GraspMargin                  one friction margin as the exploration computes it (cold).
+//   GraspMarginWarm              the same along a slowly moving grasp, warm-started as the
+//                                exploration does (FrictionMarginWarmStart).
 //   WorldConstruction            building and destroying the hold world.
 //   Exploration/{ridge,ball}     whole paper explorations (ball_ridge.yaml when it exists, else
 //                                ball.yaml; and ball.yaml); real-time factor = simulated / wall
@@ -217,10 +219,20 @@ void BM_TimeseriesRow(benchmark::State& state) {
     const haptex_finger_state& f = v.fingers[i % 2];
     row.insert(row.end(), {v.time_s, v.X_WO.x_m, v.V_WO.vx_m_s, f.q_rad[i % 3], f.qd_rad_s[i % 3], f.tau_applied_Nm[i % 3]});
   }
+  // 256 rows whose nonzero numbers all differ (a real trial's change from tick to tick), so the
+  // writer's cache of repeated values (CsvWriter) gets no more hits than zeros give it
+  constexpr size_t kRows = 256;
+  std::vector<double> rows(kRows * row.size());
+  for (size_t k = 0; k < kRows; ++k)
+    for (size_t i = 0; i < row.size(); ++i) rows[k * row.size() + i] = row[i] * (1.0 + 1e-12 * static_cast<double>(k + 1));
   std::vector<std::string> columns(row.size(), "c");
   CsvWriter w;
   w.open(setup().run_dir + "/row.csv", columns);
-  for (auto _ : state) w.write_row(row.data());
+  size_t k = 0;
+  for (auto _ : state) {
+    w.write_row(rows.data() + k * row.size());
+    k = (k + 1) % kRows;
+  }
   w.close();
 }
 
@@ -238,6 +250,79 @@ void BM_GraspMargin(benchmark::State& state) {
   o.rho_m = r;
   o.tolerance_rad = 1e-6;
   for (auto _ : state) benchmark::DoNotOptimize(friction_margin(contacts, w, o).margin_rad);
+}
+
+// The same margin as the exploration evaluates it in a phase: with a warm start
+// (FrictionMarginWarmStart), the grasp moving a little between calls (the contacts walk 2 µm
+// and the object's weight turns 0.01° per call, back and forth over 200 calls).
+void BM_GraspMarginWarm(benchmark::State& state) {
+  const double r = 0.023, mu = 1.0;
+  const Vec2 c{0.0, 0.05};
+  FrictionMarginWarmStart warm;
+  FrictionMarginOptions o;
+  o.f_max_N = 2.0;
+  o.p_WR_m = c;
+  o.rho_m = r;
+  o.tolerance_rad = 1e-6;
+  o.warm_start = &warm;
+  long k = 0;
+  for (auto _ : state) {
+    const double s = static_cast<double>(k < 100 ? k : 200 - k);
+    k = (k + 1) % 200;
+    const double a = deg_to_rad(0.01 * s);
+    const GraspContact contacts[2] = {GraspContact{{c.x - r, c.y + 2e-6 * s}, {1.0, 0.0}, mu},
+                                      GraspContact{{c.x + r, c.y - 2e-6 * s}, {-1.0, 0.0}, mu}};
+    const ObjectWrench w = gravity_wrench(0.03, {9.81 * std::sin(a), -9.81 * std::cos(a)}, c, c);
+    benchmark::DoNotOptimize(friction_margin(contacts, w, o).margin_rad);
+  }
+}
+
+// Warm against cold margins, bit for bit (margin, μ_req, feasibility, forces), along random walks
+// of 2- and 3-contact grasps (two tips, or a tip and the palm with a pushing finger) on the 23 mm
+// ball; returns how many of `n` calls differed.
+int warm_start_mismatches(int n) {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> step(0.0, 1.0);
+  const double r = 0.023;
+  const Vec2 c{0.0, 0.05};
+  double a0 = 0.0, a1 = kPi, push = 0.3, tilt = 0.0;
+  FrictionMarginWarmStart warm[2];
+  int bad = 0;
+  for (int i = 0; i < n; ++i) {
+    a0 += 0.002 * step(rng);
+    a1 += 0.002 * step(rng);
+    push = std::clamp(push + 0.01 * step(rng), 0.0, 1.0);
+    tilt += 0.001 * step(rng);
+    const int kind = (i / 50) % 2;  // stretches of one grasp, then the other
+    std::vector<GraspContact> cs;
+    auto on_ball = [&](double a) {
+      return GraspContact{{c.x + r * std::cos(a), c.y + r * std::sin(a)}, {-std::cos(a), -std::sin(a)}, 1.0};
+    };
+    cs.push_back(on_ball(a0));
+    if (kind == 0) cs.push_back(on_ball(a1));
+    else cs.push_back(GraspContact{{c.x + 0.001 * std::sin(tilt), c.y - r}, {0.0, 1.0}, 1.0});
+    ObjectWrench w = gravity_wrench(0.06, {9.81 * std::sin(tilt), -9.81 * std::cos(tilt)}, c, c);
+    if (kind == 1) {
+      const Vec2 f{-push * std::cos(a1 - kPi), -push * std::sin(a1 - kPi)};
+      w.f_W_N = Vec2{w.f_W_N.x + f.x, w.f_W_N.y + f.y};
+      w.tau_R_Nm += r * std::cos(a1) * f.y - r * std::sin(a1) * f.x;
+    }
+    FrictionMarginOptions o;
+    o.f_max_N = 2.0;
+    o.p_WR_m = c;
+    o.rho_m = r;
+    o.tolerance_rad = 1e-6;
+    const FrictionMargin cold = friction_margin(cs, w, o);
+    o.warm_start = &warm[kind];
+    const FrictionMargin hot = friction_margin(cs, w, o);
+    bool same = std::memcmp(&cold.margin_rad, &hot.margin_rad, sizeof(double)) == 0 &&
+                std::memcmp(&cold.mu_required, &hot.mu_required, sizeof(double)) == 0 &&
+                cold.feasible == hot.feasible && cold.valid == hot.valid;
+    for (size_t k = 0; k < cold.forces.size(); ++k)
+      same = same && std::memcmp(&cold.forces[k], &hot.forces[k], sizeof(ContactForce2)) == 0;
+    if (!same) ++bad;
+  }
+  return bad;
 }
 
 void make_arc(int n, double arc_rad, double sigma, std::vector<Vec2>& pts) {
@@ -404,6 +489,7 @@ void print_table(const CollectingReporter& rep) {
   const double sensors_log_s = rep.median_s("BM_TactileSensor/tactile+force+log");
   const double row_s = rep.median_s("BM_TimeseriesRow");
   const double margin_s = rep.median_s("BM_GraspMargin");
+  const double margin_warm_s = rep.median_s("BM_GraspMarginWarm");
   const double fit_s = rep.median_s("BM_ArcFit50");
   const double build_s = rep.median_s("BM_WorldConstruction");
 
@@ -443,6 +529,9 @@ void print_table(const CollectingReporter& rep) {
   std::printf("%-58s %9.2f us %8.2f R\n", "one timeseries.csv row (75 numbers)", us(row_s), row_s / raw_tuned_s);
   std::printf("%-58s %9.2f us %8.2f R\n", "one grasp friction margin (exploration: 3 per tick)", us(margin_s),
               margin_s / raw_tuned_s);
+  std::printf("%-58s %9.2f us %8.2f R   (warm = cold bit for bit: %d of 20000 calls differ)\n",
+              "  the same, warm-started along a slowly moving grasp", us(margin_warm_s), margin_warm_s / raw_tuned_s,
+              warm_start_mismatches(20000));
   std::printf("%-58s %9.2f us %8.2f R\n", "one 50-point arc fit", us(fit_s), fit_s / raw_tuned_s);
   std::printf("%-58s %9.2f us %8.2f R\n", "world construction + destruction", us(build_s), build_s / raw_tuned_s);
   std::printf("%-58s %9.2f us %8.2f R\n", "trial set-up + summary (T(1))", us(trial_1), trial_1 / raw_tuned_s);
@@ -523,6 +612,7 @@ int main(int argc, char** argv) {
       ->Unit(kMicrosecond);
   benchmark::RegisterBenchmark("BM_TimeseriesRow", BM_TimeseriesRow)->Iterations(20000)->Unit(kMicrosecond);
   benchmark::RegisterBenchmark("BM_GraspMargin", BM_GraspMargin)->Unit(kMicrosecond);
+  benchmark::RegisterBenchmark("BM_GraspMarginWarm", BM_GraspMarginWarm)->Unit(kMicrosecond);
   benchmark::RegisterBenchmark("BM_ArcFit50", BM_ArcFit50)->Unit(kMicrosecond);
   benchmark::RegisterBenchmark("BM_WorldConstruction", BM_WorldConstruction)->Unit(kMicrosecond);
   benchmark::RegisterBenchmark("BM_Exploration/ridge", BM_Exploration, 0)->Iterations(1)->Unit(kMillisecond);

@@ -264,8 +264,21 @@ struct Nearest {
 Nearest nearest_on(const std::vector<Vec2>& poly, Vec2 p) {
   Nearest best;
   const size_t n = poly.size();
+  // The same samples win, with the same hypot distances, as when every sample's hypot is
+  // compared: a sample whose squared distance exceeds the smallest squared distance by more than
+  // their rounding (relative 1e-9, far above a few ulps) is farther for hypot too, so only the
+  // samples within that band get a hypot (in index order: the first nearest wins, as before).
+  double q_min = kInf;
   for (size_t i = 0; i < n; ++i) {
-    const double d = norm(sub(poly[i], p));
+    const Vec2 d_v = sub(poly[i], p);
+    q_min = std::min(q_min, d_v.x * d_v.x + d_v.y * d_v.y);
+  }
+  const bool filter = q_min > 1e-200 && q_min < 1e200;  // no underflow or overflow in the squares
+  const double q_band = q_min * (1.0 + 1e-9);
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 d_v = sub(poly[i], p);
+    if (filter && d_v.x * d_v.x + d_v.y * d_v.y > q_band) continue;
+    const double d = norm(d_v);
     if (d < best.distance_m) best = {d, i};
   }
   if (n < 2) return best;

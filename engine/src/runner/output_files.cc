@@ -19,10 +19,40 @@ char* put_double(char* first, char* last, double value) {
     std::memcpy(first, "nan", 3);
     return first + 3;
   }
+  // +0 and small integers (|v| < 1e5, where the plain digits are never longer than the exponent
+  // form) are their digits, as std::to_chars writes them
+  if (value == 0.0 && !std::signbit(value)) {
+    *first = '0';
+    return first + 1;
+  }
+  if (std::abs(value) < 1e5) {
+    const auto i = static_cast<int>(value);
+    if (static_cast<double>(i) == value && i != 0) return std::to_chars(first, last, i).ptr;
+  }
   const auto result = std::to_chars(first, last, value);
   return result.ptr;
 }
+
+constexpr size_t kCacheEntries = 4096;  // a power of two
 }  // namespace
+
+char* CsvWriter::put_cached(char* out, char* end, double value) {
+  unsigned long long bits;
+  std::memcpy(&bits, &value, sizeof bits);
+  CachedText& e = cache_[static_cast<size_t>((bits * 0x9E3779B97F4A7C15ull) >> 52) & (kCacheEntries - 1)];
+  if (e.length != 0 && e.bits == bits) {
+    std::memcpy(out, e.text, sizeof e.text);  // the whole slot: the row buffer has room (worst_case)
+    return out + e.length;
+  }
+  char* const stop = put_double(out, end, value);
+  const auto length = static_cast<size_t>(stop - out);
+  if (length <= sizeof e.text) {
+    e.bits = bits;
+    e.length = static_cast<unsigned char>(length);
+    std::memcpy(e.text, out, length);
+  }
+  return stop;
+}
 
 std::string format_double(double value) {
   char text[64];
@@ -58,6 +88,7 @@ void CsvWriter::open(const std::string& path, const std::vector<std::string>& co
   file_ = std::fopen(path.c_str(), "wb");
   if (!file_) throw InputError("cannot write '" + path + "': " + std::strerror(errno));
   buffer_.assign(kCsvBufferBytes, '\0');
+  cache_.assign(kCacheEntries, CachedText{});
   used_ = 0;
   std::string header;
   for (size_t i = 0; i < columns.size(); ++i) header += (i ? "," : "") + columns[i];
@@ -75,7 +106,7 @@ void CsvWriter::write_row(const double* values) {
   char* const end = buffer_.data() + buffer_.size();
   for (size_t i = 0; i < num_columns_; ++i) {
     if (i) *out++ = ',';
-    out = put_double(out, end, values[i]);
+    out = put_cached(out, end, values[i]);
   }
   *out++ = '\n';
   used_ = static_cast<size_t>(out - buffer_.data());

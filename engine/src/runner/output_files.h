@@ -36,6 +36,16 @@ class CsvWriter {
 
  private:
   void flush_buffer();
+  char* put_cached(char* out, char* end, double value);
+  // Text of recently written values (quantised tactile pressures, indices and sizes repeat from
+  // row to row): direct-mapped on the value's bits, filled by std::to_chars, so the bytes are the
+  // same as formatting every number.
+  struct CachedText {
+    unsigned long long bits = 0;
+    unsigned char length = 0;  // 0: empty
+    char text[23] = {};
+  };
+  std::vector<CachedText> cache_;
   std::FILE* file_ = nullptr;
   std::string path_;
   size_t num_columns_ = 0;
