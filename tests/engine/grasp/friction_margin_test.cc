@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <vector>
 
@@ -272,6 +273,62 @@ TEST(DenseSimplex, FindsAFeasiblePointOrReportsNone) {
   EXPECT_TRUE(find_nonnegative_solution(R, c, &x).feasible);
   EXPECT_NEAR(x(0), 0.3, 1e-14);
   EXPECT_NEAR(x(1), 0.7, 1e-14);
+}
+
+}  // namespace
+}  // namespace haptex
+
+namespace haptex {
+namespace {
+
+// The exploration warm-starts each grasp's bisection from the previous call's bracket
+// (FrictionMarginWarmStart). Along random walks of 2- and 3-contact grasps on the 23 mm ball (two
+// tips; a tip and the palm with a pushing finger) at the exploration's tolerance, warm-started
+// answers equal the cold ones bit for bit: margin, μ_req, feasibility and every force.
+TEST(FrictionMarginWarmStart, GivesTheColdAnswerBitForBitAlongMovingGrasps) {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> step(0.0, 1.0);
+  const double r = 0.023;
+  const Vec2 c{0.0, 0.05};
+  double a0 = 0.0, a1 = kPi, push = 0.3, tilt = 0.0;
+  FrictionMarginWarmStart warm[2];
+  int differing = 0, used = 0;
+  for (int i = 0; i < 2000; ++i) {
+    a0 += 0.002 * step(rng);
+    a1 += 0.002 * step(rng);
+    push = std::clamp(push + 0.01 * step(rng), 0.0, 1.0);
+    tilt += 0.001 * step(rng);
+    const int kind = (i / 50) % 2;  // stretches of one grasp, then the other
+    auto on_ball = [&](double a) {
+      return GraspContact{{c.x + r * std::cos(a), c.y + r * std::sin(a)}, {-std::cos(a), -std::sin(a)}, 1.0};
+    };
+    std::vector<GraspContact> cs{on_ball(a0)};
+    if (kind == 0) cs.push_back(on_ball(a1));
+    else cs.push_back(GraspContact{{c.x + 0.001 * std::sin(tilt), c.y - r}, {0.0, 1.0}, 1.0});
+    ObjectWrench w = gravity_wrench(0.06, {9.81 * std::sin(tilt), -9.81 * std::cos(tilt)}, c, c);
+    if (kind == 1) {
+      const Vec2 f{-push * std::cos(a1 - kPi), -push * std::sin(a1 - kPi)};
+      w.f_W_N = Vec2{w.f_W_N.x + f.x, w.f_W_N.y + f.y};
+      w.tau_R_Nm += r * std::cos(a1) * f.y - r * std::sin(a1) * f.x;
+    }
+    FrictionMarginOptions o;
+    o.f_max_N = 2.0;
+    o.p_WR_m = c;
+    o.rho_m = r;
+    o.tolerance_rad = 1e-6;  // as the exploration runner
+    const FrictionMargin cold = friction_margin(cs, w, o);
+    used += warm[kind].valid ? 1 : 0;
+    o.warm_start = &warm[kind];
+    const FrictionMargin hot = friction_margin(cs, w, o);
+    bool same = std::memcmp(&cold.margin_rad, &hot.margin_rad, sizeof(double)) == 0 &&
+                std::memcmp(&cold.mu_required, &hot.mu_required, sizeof(double)) == 0 &&
+                cold.feasible == hot.feasible && cold.valid == hot.valid && cold.forces.size() == hot.forces.size();
+    for (size_t k = 0; same && k < cold.forces.size(); ++k)
+      same = std::memcmp(&cold.forces[k], &hot.forces[k], sizeof(ContactForce2)) == 0;
+    differing += same ? 0 : 1;
+  }
+  EXPECT_EQ(differing, 0);
+  EXPECT_GT(used, 1950) << "the warm start was not used";
 }
 
 }  // namespace
