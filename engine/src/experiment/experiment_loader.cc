@@ -630,7 +630,30 @@ ExperimentConfig load(const std::string& text, const std::string& source,
                       "; allowed keys: " + join_names(keys_of<ExperimentConfig>()));
   }
 
-  Reader(state, source, "", base_dir).apply_document(root, "", config);
+  // `--set object.file=F` replaces the file the experiment names, as if the experiment named F:
+  // the experiment's own object keys beside `file` (pose, mass, ...) still apply on top of it,
+  // so that a sweep over object files keeps the experiment's placement of the object.
+  std::vector<std::string> other_overrides;
+  std::string object_file_override;
+  for (const std::string& o : overrides) {
+    if (o.rfind("object.file=", 0) == 0) object_file_override = o.substr(std::string("object.file=").size());
+    else other_overrides.push_back(o);
+  }
+  YAML::Node document = root;
+  if (!object_file_override.empty()) {
+    document = YAML::Clone(root);
+    YAML::Node object = document["object"];
+    if (!object.IsMap()) document["object"] = YAML::Node(YAML::NodeType::Map);
+    YAML::Node value;
+    try {
+      value = YAML::Load(object_file_override);
+    } catch (const YAML::ParserException& e) {
+      state.problems.push_back("--set object.file: cannot read '" + object_file_override + "' as YAML (" + e.msg + ")");
+    }
+    document["object"]["file"] = value;
+  }
+
+  Reader(state, source, "", base_dir).apply_document(document, "", config);
   bool has_seed = false;
   for (auto it = root.begin(); it != root.end(); ++it)
     has_seed = has_seed || (it->first.IsScalar() && it->first.Scalar() == "seed");
@@ -638,7 +661,7 @@ ExperimentConfig load(const std::string& text, const std::string& source,
     state.problem(SourceLocation{source, 1, 1}, "seed",
                   "required key is missing; allowed: an unsigned 64-bit integer, e.g. 'seed: 1'");
 
-  for (const std::string& o : overrides) apply_override(o, state, base_dir, config);
+  for (const std::string& o : other_overrides) apply_override(o, state, base_dir, config);
 
   // A kinetic coefficient no layer gave follows its static one (μk = μs: no stick-slip), so that
   // lowering `friction` alone never makes μk > μs.

@@ -398,14 +398,18 @@ TEST(ExperimentObjectFile, PathThroughParentFolder) {
   EXPECT_EQ(c.object_file, kData + "objects/square.yaml");
 }
 
-TEST(ExperimentObjectFile, SetObjectFileReplacesTheObject) {
+// `--set object.file=F` is as if the experiment named F: the object comes from F, the keys the
+// experiment writes beside `file:` (its pose and mass here) still apply on top, and other
+// overrides on top of those (a sweep over object files keeps the experiment's placement).
+TEST(ExperimentObjectFile, SetObjectFileReplacesTheFileAndKeepsTheKeysBesideIt) {
   const ExperimentConfig c =
-      load_experiment(kData + "with_object.yaml", {"object.file=objects/square.yaml", "object.depth_m=0.02"});
+      load_experiment(kData + "with_object.yaml", {"object.depth_m=0.02", "object.file=objects/square.yaml"});
   EXPECT_EQ(c.scene.object.shape, ObjectShape::box);
   EXPECT_EQ(c.scene.object.name, "square");
   EXPECT_TRUE(c.scene.object.features.empty());
-  EXPECT_EQ(c.scene.object.mass_kg, 0.03);  // the experiment's `mass_kg` went with the old object
-  EXPECT_EQ(c.scene.object.depth_m, 0.02);
+  EXPECT_EQ(c.scene.object.mass_kg, 0.05);  // beside `file:` in the experiment
+  EXPECT_EQ(c.scene.object.X_WO.y_m, 0.07); // beside `file:` in the experiment
+  EXPECT_EQ(c.scene.object.depth_m, 0.02);  // the other override, whatever its order
   EXPECT_EQ(c.object_file, kData + "objects/square.yaml");
 }
 
