@@ -198,14 +198,8 @@ int cmd_place(const PlaceOptions& o) {
   if (!(o.spacing_mm > 0.0 && o.spacing_mm <= 5.0)) throw UsageError("--spacing-mm must be in (0, 5]");
   const ExperimentConfig cfg = load_experiment(o.experiment, o.sets);
   const ObjectConfig& obj = cfg.scene.object;
-  const TrueContour contour = true_contour(obj, 1e-3 * o.spacing_mm);
-  const double c = std::cos(obj.X_WO.theta_rad), sn = std::sin(obj.X_WO.theta_rad);
   std::vector<Vec2> points_W, normals_W;
-  for (std::size_t i = 0; i < contour.points_O.size(); ++i) {
-    const Vec2 q = contour.points_O[i], m = contour.normals_O[i];
-    points_W.push_back({obj.X_WO.x_m + c * q.x - sn * q.y, obj.X_WO.y_m + sn * q.x + c * q.y});
-    normals_W.push_back({c * m.x - sn * m.y, sn * m.x + c * m.y});
-  }
+  true_contour_W(obj, 1e-3 * o.spacing_mm, points_W, normals_W);
   std::printf("# haptex place %s: both pads %.2f mm into the object's section at z = 0, facing it\n",
               o.experiment.c_str(), o.preload_mm);
   std::printf("hand:\n");

@@ -277,54 +277,6 @@ void BM_GraspMarginWarm(benchmark::State& state) {
   }
 }
 
-// Warm against cold margins, bit for bit (margin, μ_req, feasibility, forces), along random walks
-// of 2- and 3-contact grasps (two tips, or a tip and the palm with a pushing finger) on the 23 mm
-// ball; returns how many of `n` calls differed.
-int warm_start_mismatches(int n) {
-  std::mt19937_64 rng(7);
-  std::normal_distribution<double> step(0.0, 1.0);
-  const double r = 0.023;
-  const Vec2 c{0.0, 0.05};
-  double a0 = 0.0, a1 = kPi, push = 0.3, tilt = 0.0;
-  FrictionMarginWarmStart warm[2];
-  int bad = 0;
-  for (int i = 0; i < n; ++i) {
-    a0 += 0.002 * step(rng);
-    a1 += 0.002 * step(rng);
-    push = std::clamp(push + 0.01 * step(rng), 0.0, 1.0);
-    tilt += 0.001 * step(rng);
-    const int kind = (i / 50) % 2;  // stretches of one grasp, then the other
-    std::vector<GraspContact> cs;
-    auto on_ball = [&](double a) {
-      return GraspContact{{c.x + r * std::cos(a), c.y + r * std::sin(a)}, {-std::cos(a), -std::sin(a)}, 1.0};
-    };
-    cs.push_back(on_ball(a0));
-    if (kind == 0) cs.push_back(on_ball(a1));
-    else cs.push_back(GraspContact{{c.x + 0.001 * std::sin(tilt), c.y - r}, {0.0, 1.0}, 1.0});
-    ObjectWrench w = gravity_wrench(0.06, {9.81 * std::sin(tilt), -9.81 * std::cos(tilt)}, c, c);
-    if (kind == 1) {
-      const Vec2 f{-push * std::cos(a1 - kPi), -push * std::sin(a1 - kPi)};
-      w.f_W_N = Vec2{w.f_W_N.x + f.x, w.f_W_N.y + f.y};
-      w.tau_R_Nm += r * std::cos(a1) * f.y - r * std::sin(a1) * f.x;
-    }
-    FrictionMarginOptions o;
-    o.f_max_N = 2.0;
-    o.p_WR_m = c;
-    o.rho_m = r;
-    o.tolerance_rad = 1e-6;
-    const FrictionMargin cold = friction_margin(cs, w, o);
-    o.warm_start = &warm[kind];
-    const FrictionMargin hot = friction_margin(cs, w, o);
-    bool same = std::memcmp(&cold.margin_rad, &hot.margin_rad, sizeof(double)) == 0 &&
-                std::memcmp(&cold.mu_required, &hot.mu_required, sizeof(double)) == 0 &&
-                cold.feasible == hot.feasible && cold.valid == hot.valid;
-    for (size_t k = 0; k < cold.forces.size(); ++k)
-      same = same && std::memcmp(&cold.forces[k], &hot.forces[k], sizeof(ContactForce2)) == 0;
-    if (!same) ++bad;
-  }
-  return bad;
-}
-
 void make_arc(int n, double arc_rad, double sigma, std::vector<Vec2>& pts) {
   std::mt19937_64 rng(42);
   std::normal_distribution<double> noise(0.0, 1.0);
@@ -529,9 +481,8 @@ void print_table(const CollectingReporter& rep) {
   std::printf("%-58s %9.2f us %8.2f R\n", "one timeseries.csv row (75 numbers)", us(row_s), row_s / raw_tuned_s);
   std::printf("%-58s %9.2f us %8.2f R\n", "one grasp friction margin (exploration: 3 per tick)", us(margin_s),
               margin_s / raw_tuned_s);
-  std::printf("%-58s %9.2f us %8.2f R   (warm = cold bit for bit: %d of 20000 calls differ)\n",
-              "  the same, warm-started along a slowly moving grasp", us(margin_warm_s), margin_warm_s / raw_tuned_s,
-              warm_start_mismatches(20000));
+  std::printf("%-58s %9.2f us %8.2f R   (warm = cold bit for bit: tests/engine/grasp, FrictionMarginWarmStart)\n",
+              "  the same, warm-started along a slowly moving grasp", us(margin_warm_s), margin_warm_s / raw_tuned_s);
   std::printf("%-58s %9.2f us %8.2f R\n", "one 50-point arc fit", us(fit_s), fit_s / raw_tuned_s);
   std::printf("%-58s %9.2f us %8.2f R\n", "world construction + destruction", us(build_s), build_s / raw_tuned_s);
   std::printf("%-58s %9.2f us %8.2f R\n", "trial set-up + summary (T(1))", us(trial_1), trial_1 / raw_tuned_s);

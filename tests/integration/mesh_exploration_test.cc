@@ -48,14 +48,8 @@ TEST(MeshExploration, InitialJointsPutBothPadsOnTheTrueSection) {
     SCOPED_TRACE(object);
     const ExperimentConfig cfg = load_experiment(experiment(object));
     const ObjectConfig& obj = cfg.scene.object;
-    const TrueContour c = true_contour(obj, 2e-4);
-    const double ct = std::cos(obj.X_WO.theta_rad), st = std::sin(obj.X_WO.theta_rad);
     std::vector<Vec2> p, n;
-    for (std::size_t i = 0; i < c.points_O.size(); ++i) {
-      const Vec2 q = c.points_O[i], m = c.normals_O[i];
-      p.push_back({obj.X_WO.x_m + ct * q.x - st * q.y, obj.X_WO.y_m + st * q.x + ct * q.y});
-      n.push_back({ct * m.x - st * m.y, st * m.x + ct * m.y});
-    }
+    true_contour_W(obj, 2e-4, p, n);
     for (int side = 0; side < 2; ++side) {
       const FingerConfig& fc = side == 0 ? cfg.scene.hand.left : cfg.scene.hand.right;
       const haptex_finger_state f = finger_state_at_mid_range(fc);

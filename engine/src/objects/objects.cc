@@ -303,6 +303,19 @@ std::pair<size_t, double> find_start(const std::vector<BoundaryPiece>& loop) {
 
 }  // namespace
 
+void true_contour_W(const ObjectConfig& object, double spacing_m, std::vector<Vec2>& points_W,
+                    std::vector<Vec2>& normals_W) {
+  const TrueContour contour = true_contour(object, spacing_m);
+  const double c = std::cos(object.X_WO.theta_rad), s = std::sin(object.X_WO.theta_rad);
+  points_W.clear();
+  normals_W.clear();
+  for (std::size_t i = 0; i < contour.points_O.size(); ++i) {
+    const Vec2 q = contour.points_O[i], m = contour.normals_O[i];
+    points_W.push_back({object.X_WO.x_m + c * q.x - s * q.y, object.X_WO.y_m + s * q.x + c * q.y});
+    normals_W.push_back({c * m.x - s * m.y, s * m.x + c * m.y});
+  }
+}
+
 TrueContour true_contour(const ObjectConfig& object, double spacing_m) {
   if (!(spacing_m > 0.0) || !std::isfinite(spacing_m))
     throw std::invalid_argument("true_contour: spacing_m must be > 0 (got " + num(spacing_m) + ")");

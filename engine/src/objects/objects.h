@@ -147,6 +147,11 @@ ObjectGeometry build_object_geometry(const ObjectConfig& object);
 // more than 10^8 samples.
 TrueContour true_contour(const ObjectConfig& object, double spacing_m = 1e-4);
 
+// The same samples placed in the world at the object's pose object.X_WO: points and outward
+// unit normals in W.
+void true_contour_W(const ObjectConfig& object, double spacing_m, std::vector<Vec2>& points_W,
+                    std::vector<Vec2>& normals_W);
+
 // Signed distance (m) from the point (x_O, y_O, z_O), given in the object frame O (z out of the
 // hand plane), to the surface of the union of geometry.parts: negative inside, positive outside.
 // Each part is exact: a sphere (centre at its X_OP position, z = 0), a cylinder with axis z
