@@ -801,7 +801,10 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
                            {"object_rotation_deg", rad_to_deg(theta_true_unwrapped - phase_start_theta_true)},
                            {"planned_rotation_deg", tr.from == ExplorationPhase::phase1 ? nlohmann::json(rad_to_deg(plan.object_rotation_rad)) : nlohmann::json(nullptr)},
                            {"region", plan.region},
-                           {"min_workspace_margin_deg", {rad_to_deg(ws_min_in_phase[0]), rad_to_deg(ws_min_in_phase[1])}}};
+                           {"min_workspace_margin_deg", {rad_to_deg(ws_min_in_phase[0]), rad_to_deg(ws_min_in_phase[1])}},
+                           // the holding grasp's margin: predicted at the phase start for its end, and realised
+                           {"predicted_final_margin_deg", finite_or_null(rad_to_deg(predicted_margin_rad))},
+                           {"hold_margin_at_end_deg", finite_or_null(rad_to_deg(m.hold_margin_rad))}};
       phases_log.push_back(ph);
       // Did the cycle recover from a bypass? The phase a bypass led into counts as recovered when
       // it ends by reaching its goal or its workspace (not by losing the grasp, not terminated).
@@ -1117,7 +1120,9 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
                         {"duration_s", view.time_s - phase_start_time},
                         {"end_event", machine.terminated() ? "terminated" : "trial_end"},
                         {"object_rotation_deg", rad_to_deg(theta_true_unwrapped - phase_start_theta_true)},
-                        {"region", plan.region}});
+                        {"region", plan.region},
+                        {"predicted_final_margin_deg", finite_or_null(rad_to_deg(predicted_margin_rad))},
+                        {"hold_margin_at_end_deg", finite_or_null(rad_to_deg(margins_now[0]))}});
 
   timeseries.close();
   sensors.close();
