@@ -665,6 +665,7 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
   long grasp_lost_events = 0;
   double min_hold_margin = kInf;
   std::array<Stat, 2> normal_force_moving;
+  std::array<Stat, 2> normal_force_sq_error;  // (measured − normal_force_N)², while moving
   nlohmann::json phases_log = nlohmann::json::array();
   nlohmann::json bypass_log = nlohmann::json::array();  // transition 4s and whether they recovered
   int pending_bypass = -1;
@@ -1025,7 +1026,11 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
         events.write(event_json(view, after.tip_touch[f] ? "tip_contact_made" : "tip_contact_lost",
                                 {{"finger", kFingerNames[f]}}));
       }
-      if (out.roles.moving_finger == f && t_move > 0) normal_force_moving[f].add(after.tip_normal_N[f]);
+      if (out.roles.moving_finger == f && t_move > 0) {
+        normal_force_moving[f].add(after.tip_normal_N[f]);
+        const double e = after.tip_normal_N[f] - ex.normal_force_N;
+        normal_force_sq_error[f].add(e * e);
+      }
     }
     hold_margin_stat.add(m.hold_margin_rad);
     next_margin_stat.add(m.next_grasp_margin_rad);
@@ -1179,6 +1184,9 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
   summary["moving_finger_normal_force_N"] = {{"left", normal_force_moving[0].json()},
                                              {"right", normal_force_moving[1].json()},
                                              {"target", ex.normal_force_N}};
+  for (int f = 0; f < 2; ++f)
+    if (normal_force_sq_error[f].count)
+      summary["moving_finger_normal_force_N"][kFingerNames[f]]["rms_error"] = std::sqrt(normal_force_sq_error[f].mean());
   summary["stick_slip_events"] = {{"left", stick_slip.events(0)}, {"right", stick_slip.events(1)},
                                   {"note", "detected from the tips' tangential force (haptex/stick_slip.hpp force-drop detector); "
                                            "each is a stick_slip line in events.jsonl"}};
