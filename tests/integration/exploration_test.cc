@@ -157,6 +157,25 @@ TEST(Exploration, PureRollingPlannerGetsLessFarThanTheHeuristic) {
   std::filesystem::remove_all(dir);
 }
 
+// The joint-space baseline (IK of the same targets + joint PD, no force feedback) against the
+// impedance controller on the same ball: it runs the cycle but cannot keep the grasp through the
+// phase changes (measured: phase 1 turns the ball 8 deg of the planned 15, phases 2 and 3 push it
+// back, terminated after 2.7 s at +12 deg), where the impedance controller turns a revolution.
+TEST(Exploration, JointSpaceBaselineGetsFarLessFarThanTheImpedanceController) {
+  const std::string dir = std::filesystem::temp_directory_path() /
+                          ("haptex_explore_jointpd_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const CommandResult r = run_command(kHaptex + " run " + kSource + "/experiments/paper/ball.yaml --out " + dir +
+                                      " --no-report --set controller.plugin=haptex.controller.joint_pd");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json s = nlohmann::json::parse(read_file(dir + "/summary.json"));
+  EXPECT_EQ(s["status"], "terminated") << s.dump(2);
+  EXPECT_LT(std::abs(s["object_rotation_deg"].get<double>()), 90.0);
+  EXPECT_GE(s["phase_counts"]["phase1"].get<int>(), 1);
+  EXPECT_GE(s["phase_counts"]["phase2"].get<int>(), 1);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Exploration, PlainTrialHasNoExplorationSection) {
   const std::string dir = std::filesystem::temp_directory_path() /
                           ("haptex_explore_plain_" + std::to_string(::getpid()));

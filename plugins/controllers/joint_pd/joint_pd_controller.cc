@@ -53,8 +53,16 @@ class JointPdController : public haptex::plugin::Controller {
         target.d_in_W = ex::inward_direction(finger, centre0_);
         target.press_N = 0.3;
       }
-      // the pad's spring carries the press when the tip sits press / k deeper
-      const double depth_m = k_contact_ > 0 ? target.press_N / k_contact_ : 0.0;
+      // The press comes from two springs in series, the pad's (k_contact) and the joint PD's own
+      // stiffness seen at the tip along the pressing direction d (compliance dᵀ J K⁻¹ Jᵀ d with
+      // K = kp I, usually the softer one): the target sits press · (1/k_contact + that) deeper.
+      const kin::Jacobian3 J = kin::tip_jacobian_W(finger);
+      double pd_compliance_m_N = 0.0;
+      for (int j = 0; j < 3; ++j) {
+        const double jd = J[0][j] * target.d_in_W.x + J[1][j] * target.d_in_W.y;
+        pd_compliance_m_N += kp_ > 0 ? jd * jd / kp_ : 0.0;
+      }
+      const double depth_m = target.press_N * ((k_contact_ > 0 ? 1.0 / k_contact_ : 0.0) + pd_compliance_m_N);
       haptex_pose2 X = target.X_WT_des;
       X.x_m += depth_m * target.d_in_W.x;
       X.y_m += depth_m * target.d_in_W.y;
