@@ -110,7 +110,7 @@ const haptex_param_decl kParams[] = {
 };
 
 const haptex_plugin_descriptor kJointPd = haptex::plugin::describe<JointPdController>(
-    "haptex.controller.joint_pd", "0.1.0",
+    "haptex.controller.joint_pd", "0.2.0",
     "exploration baseline: inverse kinematics of the fingertip targets + joint PD (no force feedback)",
     kParams);
 
