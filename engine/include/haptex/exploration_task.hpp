@@ -18,6 +18,7 @@
 #include <haptex/finger_kinematics.hpp>
 #include <haptex/plugin_abi.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -154,20 +155,41 @@ inline RollingTurn rolling_turn_since_latch(const haptex_world_view& view, const
   return out;
 }
 
+// Whether contact c is between the object and finger f's distal link (its pad).
+inline bool is_pad_contact(const haptex_contact& c, int f) {
+  const haptex_body_ref* other = c.body_a.kind == HAPTEX_BODY_OBJECT   ? &c.body_b
+                                 : c.body_b.kind == HAPTEX_BODY_OBJECT ? &c.body_a
+                                                                       : nullptr;
+  return other && other->kind == HAPTEX_BODY_FINGER_LINK && other->finger == f &&
+         other->link == HAPTEX_JOINTS_PER_FINGER - 1;
+}
+
 // The normal force the object presses on finger f's distal link with (force sensing), summed over
 // the tick's contacts.
 inline double measured_tip_normal_N(const haptex_world_view& view, int f) {
   double sum = 0.0;
-  for (int i = 0; i < view.num_contacts; ++i) {
-    const haptex_contact& c = view.contacts[i];
-    const haptex_body_ref* other = c.body_a.kind == HAPTEX_BODY_OBJECT   ? &c.body_b
-                                   : c.body_b.kind == HAPTEX_BODY_OBJECT ? &c.body_a
-                                                                         : nullptr;
-    if (other && other->kind == HAPTEX_BODY_FINGER_LINK && other->finger == f &&
-        other->link == HAPTEX_JOINTS_PER_FINGER - 1)
-      sum += c.normal_force_N;
-  }
+  for (int i = 0; i < view.num_contacts; ++i)
+    if (is_pad_contact(view.contacts[i], f)) sum += view.contacts[i].normal_force_N;
   return sum;
+}
+
+// Largest angle between the normals of finger f's loaded pad contacts with the object (0 for
+// fewer than two): a pad that also touches a feature beside its contact sees two directions.
+inline double pad_contact_normal_spread_rad(const haptex_world_view& view, int f) {
+  double min_cos = 1.0;
+  for (int i = 0; i < view.num_contacts; ++i) {
+    const haptex_contact& a = view.contacts[i];
+    if (!is_pad_contact(a, f) || a.normal_force_N <= 0.0) continue;
+    for (int j = i + 1; j < view.num_contacts; ++j) {
+      const haptex_contact& b = view.contacts[j];
+      if (!is_pad_contact(b, f) || b.normal_force_N <= 0.0) continue;
+      // n_W points from body b into body a, so orient both as seen from the object
+      const double sa = a.body_a.kind == HAPTEX_BODY_OBJECT ? 1.0 : -1.0;
+      const double sb = b.body_a.kind == HAPTEX_BODY_OBJECT ? 1.0 : -1.0;
+      min_cos = std::min(min_cos, sa * sb * (a.n_W.x * b.n_W.x + a.n_W.y * b.n_W.y));
+    }
+  }
+  return std::acos(std::clamp(min_cos, -1.0, 1.0));
 }
 
 // The normal force between the object and the palm (the palm's own force sensing), summed.

@@ -25,6 +25,11 @@ namespace {
 namespace kin = haptex::kinematics;
 namespace ex = haptex::exploration;
 
+// A pad whose contacts' normals differ by more than this touches a feature beside its contact.
+constexpr double kFeatureSpread_rad = 15.0 * 3.14159265358979323846 / 180.0;
+// A hop that has not carried the tip hop_length_m along its path by then gives up.
+constexpr double kMaxHop_s = 2.0;
+
 class ExploreImpedanceController : public haptex::plugin::Controller {
  public:
   explicit ExploreImpedanceController(const haptex::plugin::Params& p)
@@ -278,7 +283,7 @@ class ExploreImpedanceController : public haptex::plugin::Controller {
       const bool stalled = std::abs(v_t) < 1e-3 && ex::measured_tip_normal_N(view, f) > 0.0;
       // the pad touches the object in two places whose normals differ (a feature beside the
       // contact, as a tactile array sees it): pushing on would push the feature
-      const bool on_feature = pad_contact_normal_spread_rad(view, f) > feature_spread_rad_;
+      const bool on_feature = ex::pad_contact_normal_spread_rad(view, f) > kFeatureSpread_rad;
       hop.blocked_s = (saturated && stalled) || on_feature ? hop.blocked_s + h_s_ : 0.0;
       if (hop.blocked_s < blocked_time_s_) return target.press_N;
       hop.active = true;
@@ -289,7 +294,7 @@ class ExploreImpedanceController : public haptex::plugin::Controller {
     hop.elapsed_s += h_s_;
     const double dx = X_WT.x_m - hop.p_W_start.x, dy = X_WT.y_m - hop.p_W_start.y;
     const double along = hop.direction * (dx * tx + dy * ty);
-    if (along >= hop_length_m_ || hop.elapsed_s > 2.0) {  // over it (or it never got there)
+    if (along >= hop_length_m_ || hop.elapsed_s > kMaxHop_s) {  // over it (or it never got there)
       hop = Hop{};
       return target.press_N;
     }
@@ -298,31 +303,10 @@ class ExploreImpedanceController : public haptex::plugin::Controller {
     return std::clamp(k_t_ * (outward_m - hop_height_m_), -1.0, target.press_N);
   }
 
-  // Largest angle between the normals of the distal link's contacts with the object (0 for one).
-  static double pad_contact_normal_spread_rad(const haptex_world_view& view, int f) {
-    double lo = 10.0, hi = -10.0;
-    for (int i = 0; i < view.num_contacts; ++i) {
-      const haptex_contact& c = view.contacts[i];
-      const haptex_body_ref* other = c.body_a.kind == HAPTEX_BODY_OBJECT   ? &c.body_b
-                                     : c.body_b.kind == HAPTEX_BODY_OBJECT ? &c.body_a
-                                                                           : nullptr;
-      if (!other || other->kind != HAPTEX_BODY_FINGER_LINK || other->finger != f ||
-          other->link != HAPTEX_JOINTS_PER_FINGER - 1 || c.normal_force_N <= 0.0)
-        continue;
-      const double a = std::atan2(c.n_W.y, c.n_W.x);
-      lo = std::min(lo, a);
-      hi = std::max(hi, a);
-    }
-    if (hi < lo) return 0.0;
-    const double spread = hi - lo;
-    return spread > 3.14159265358979323846 ? 2.0 * 3.14159265358979323846 - spread : spread;
-  }
-
   double k_t_, k_hold_, d_, k_r_, d_r_, d_q_;
   double k_o_, d_o_, k_otheta_, d_otheta_, max_object_torque_Nm_, lift_m_;
   double mu_, cone_use_, max_squeeze_N_, palm_press_N_, max_hold_spring_N_, max_tangential_N_;
   double hop_height_m_, hop_length_m_, blocked_time_s_;
-  double feature_spread_rad_ = 15.0 * 3.14159265358979323846 / 180.0;
   bool gravity_compensation_;
   Hop hop_[2] = {};
   double h_s_ = 0.0, last_time_s_ = -1.0;
