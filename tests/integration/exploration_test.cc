@@ -25,17 +25,29 @@ std::vector<nlohmann::json> read_events(const std::string& path) {
   return out;
 }
 
+// `haptex run` of a shipped experiment (path under experiments/) with extra arguments, into a
+// temporary run directory that is removed again when the test is done with it.
+struct TrialRun {
+  std::string dir;
+  CommandResult result;
+  TrialRun(const std::string& experiment, const std::string& args, const std::string& tag)
+      : dir(std::filesystem::temp_directory_path() / ("haptex_explore_" + tag + "_" + std::to_string(::getpid()))) {
+    std::filesystem::remove_all(dir);
+    result = run_command(kHaptex + " run " + kSource + "/experiments/" + experiment + " --out " + dir + " " + args);
+  }
+  ~TrialRun() { std::filesystem::remove_all(dir); }
+  nlohmann::json summary() const { return nlohmann::json::parse(read_file(dir + "/summary.json")); }
+};
+
 // The paper's claim for the ball (§4.1), on the shipped experiment as a user runs it: the cycle
 // repeats until the ball has turned a full revolution clockwise, every phase occurs at least
 // twice, the fingertips touch at least 95 % of the perimeter, and no grasp is lost. The rotation
 // and coverage are measured on the true object (the controller and planner never see it).
 TEST(Exploration, BallTurnsAFullRevolutionWithoutLosingTheGrasp) {
-  const std::string dir = std::filesystem::temp_directory_path() /
-                          ("haptex_explore_ball_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  const CommandResult r = run_command(kHaptex + " run " + kSource + "/experiments/paper/ball.yaml --out " + dir);
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  const nlohmann::json s = nlohmann::json::parse(read_file(dir + "/summary.json"));
+  const TrialRun run("paper/ball.yaml", "", "ball");
+  ASSERT_EQ(run.result.exit_code, 0) << run.result.output;
+  const std::string& dir = run.dir;
+  const nlohmann::json s = run.summary();
   EXPECT_EQ(s["status"], "completed") << s.dump(2);
   EXPECT_EQ(s["termination_reason"], "object turned stop_after_rotation_deg and the cycle returned to phase 1");
   EXPECT_LE(s["object_rotation_deg"].get<double>(), -360.0) << "clockwise is negative";
@@ -53,8 +65,9 @@ TEST(Exploration, BallTurnsAFullRevolutionWithoutLosingTheGrasp) {
   int transitions = 0;
   for (const nlohmann::json& e : read_events(dir + "/events.jsonl")) {
     // every phase is planned to end in a grasp the model predicts stable (measured: 27-45 deg)
-    if (e["event"] == "phase_start")
+    if (e["event"] == "phase_start") {
       EXPECT_GE(e["predicted_final_margin_deg"].get<double>(), 10.0) << e.dump();
+    }
     if (e["event"] != "phase_transition") continue;
     ++transitions;
     EXPECT_FALSE(e["reason"].get<std::string>().empty());
@@ -78,7 +91,6 @@ TEST(Exploration, BallTurnsAFullRevolutionWithoutLosingTheGrasp) {
   const Table t = read_csv(dir + "/timeseries.csv");
   for (const char* hop : {"controller_left_hop", "controller_right_hop"})
     for (double v : t.column(hop)) ASSERT_EQ(v, 0.0) << hop;
-  std::filesystem::remove_all(dir);
 }
 
 // The ridge (3 mm high, 4 mm wide, starting on top of the ball) reaches the right fingertip
@@ -88,13 +100,10 @@ TEST(Exploration, BallTurnsAFullRevolutionWithoutLosingTheGrasp) {
 // right finger has used up its workspace, phase 1 can plan no rotation cycle after cycle, and
 // the run ends for want of a stable grasp within the workspace (measured: -99 deg at 17.5 s).
 TEST(Exploration, RidgeIsCrossedByHoppingThenTheWorkspaceEndsTheRun) {
-  const std::string dir = std::filesystem::temp_directory_path() /
-                          ("haptex_explore_ridge_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  const CommandResult r = run_command(kHaptex + " run " + kSource + "/experiments/paper/ball_ridge.yaml --out " + dir +
-                                      " --no-report --set duration_s=40");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  const nlohmann::json s = nlohmann::json::parse(read_file(dir + "/summary.json"));
+  const TrialRun run("paper/ball_ridge.yaml", "--no-report --set duration_s=40", "ridge");
+  ASSERT_EQ(run.result.exit_code, 0) << run.result.output;
+  const std::string& dir = run.dir;
+  const nlohmann::json s = run.summary();
   EXPECT_LE(s["object_rotation_deg"].get<double>(), -90.0) << "the ridge got past the right fingertip";
   EXPECT_EQ(s["status"], "terminated") << s.dump(2);
   EXPECT_EQ(s["termination_reason"], "no stable grasp within the workspace");
@@ -107,7 +116,6 @@ TEST(Exploration, RidgeIsCrossedByHoppingThenTheWorkspaceEndsTheRun) {
     if (e["event"] == "exploration_terminated")
       stalled = e["detail"].get<std::string>().find("could plan less than 2 deg") != std::string::npos;
   EXPECT_TRUE(stalled);
-  std::filesystem::remove_all(dir);
 }
 
 // The radius estimate's spread over seeds against the SCIENCE.md §2.4 limit the estimator
@@ -120,19 +128,15 @@ TEST(Exploration, RadiusSpreadOverSeedsIsWithinTheStatisticalLimit) {
   std::vector<double> kappa_1_m;
   double predicted_sigma_1_m = 0.0;
   for (int seed = 1; seed <= 5; ++seed) {
-    const std::string dir = std::filesystem::temp_directory_path() /
-                            ("haptex_explore_seeds_" + std::to_string(::getpid()) + "_" + std::to_string(seed));
-    std::filesystem::remove_all(dir);
-    const CommandResult r = run_command(kHaptex + " run " + kSource + "/experiments/paper/ball.yaml --out " + dir +
-                                        " --no-report --set duration_s=25 --seed " + std::to_string(seed));
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-    const nlohmann::json s = nlohmann::json::parse(read_file(dir + "/summary.json"));
+    const TrialRun run("paper/ball.yaml", "--no-report --set duration_s=25 --seed " + std::to_string(seed),
+                       "seeds_" + std::to_string(seed));
+    ASSERT_EQ(run.result.exit_code, 0) << run.result.output;
+    const nlohmann::json s = run.summary();
     const nlohmann::json& radius = s["object_model"]["radius"];
     ASSERT_TRUE(radius["usable"].get<bool>()) << radius.dump();
     EXPECT_NEAR(radius["estimate_m"].get<double>(), 0.023, 0.05 * 0.023);
     kappa_1_m.push_back(radius["curvature_1_m"].get<double>());
     predicted_sigma_1_m += radius["curvature_predicted_sigma_1_m"].get<double>() / 5.0;
-    std::filesystem::remove_all(dir);
   }
   double mean = 0.0, var = 0.0;
   for (double k : kappa_1_m) mean += k / 5.0;
@@ -146,15 +150,12 @@ TEST(Exploration, RadiusSpreadOverSeedsIsWithinTheStatisticalLimit) {
 // walks along the tip's arc every cycle until no phase 1 can be planned, and the ball turns far
 // less than with the paper's heuristic (which slides the tip back to its preferred orientation).
 TEST(Exploration, PureRollingPlannerGetsLessFarThanTheHeuristic) {
-  const std::string dir = std::filesystem::temp_directory_path() /
-                          ("haptex_explore_rolling_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  const CommandResult r = run_command(kHaptex + " run " + kSource + "/experiments/paper/ball.yaml --out " + dir +
-                                      " --set duration_s=40 --set exploration.planner.plugin=haptex.planner.pure_rolling");
-  ASSERT_TRUE(r.exit_code == 0) << r.output;
-  const nlohmann::json s = nlohmann::json::parse(read_file(dir + "/summary.json"));
+  const TrialRun run("paper/ball.yaml",
+                     "--no-report --set duration_s=40 --set exploration.planner.plugin=haptex.planner.pure_rolling",
+                     "rolling");
+  ASSERT_EQ(run.result.exit_code, 0) << run.result.output;
+  const nlohmann::json s = run.summary();
   EXPECT_GT(s["object_rotation_deg"].get<double>(), -180.0) << s.dump(2);
-  std::filesystem::remove_all(dir);
 }
 
 // The joint-space baseline (IK of the same targets + joint PD, no force feedback) against the
@@ -162,29 +163,20 @@ TEST(Exploration, PureRollingPlannerGetsLessFarThanTheHeuristic) {
 // phase changes (measured: phase 1 turns the ball 8 deg of the planned 15, phases 2 and 3 push it
 // back, terminated after 2.7 s at +12 deg), where the impedance controller turns a revolution.
 TEST(Exploration, JointSpaceBaselineGetsFarLessFarThanTheImpedanceController) {
-  const std::string dir = std::filesystem::temp_directory_path() /
-                          ("haptex_explore_jointpd_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  const CommandResult r = run_command(kHaptex + " run " + kSource + "/experiments/paper/ball.yaml --out " + dir +
-                                      " --no-report --set controller.plugin=haptex.controller.joint_pd");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  const nlohmann::json s = nlohmann::json::parse(read_file(dir + "/summary.json"));
+  const TrialRun run("paper/ball.yaml", "--no-report --set controller.plugin=haptex.controller.joint_pd", "jointpd");
+  ASSERT_EQ(run.result.exit_code, 0) << run.result.output;
+  const nlohmann::json s = run.summary();
   EXPECT_EQ(s["status"], "terminated") << s.dump(2);
   EXPECT_LT(std::abs(s["object_rotation_deg"].get<double>()), 90.0);
   EXPECT_GE(s["phase_counts"]["phase1"].get<int>(), 1);
   EXPECT_GE(s["phase_counts"]["phase2"].get<int>(), 1);
-  std::filesystem::remove_all(dir);
 }
 
 TEST(Exploration, PlainTrialHasNoExplorationSection) {
-  const std::string dir = std::filesystem::temp_directory_path() /
-                          ("haptex_explore_plain_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  const CommandResult r = run_command(kHaptex + " run " + kSource + "/experiments/hold_ball.yaml --out " + dir +
-                                      " --set duration_s=0.05");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const TrialRun run("hold_ball.yaml", "--set duration_s=0.05", "plain");
+  ASSERT_EQ(run.result.exit_code, 0) << run.result.output;
+  const std::string& dir = run.dir;
   EXPECT_EQ(read_file(dir + "/config.resolved.yaml").find("exploration"), std::string::npos);
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
