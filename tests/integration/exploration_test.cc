@@ -56,6 +56,10 @@ TEST(Exploration, BallTurnsAFullRevolutionWithoutLosingTheGrasp) {
   EXPECT_GE(s["phase_counts"]["phase2"].get<int>(), 2);
   EXPECT_GE(s["phase_counts"]["phase3"].get<int>(), 2);
   EXPECT_GE(s["coverage"]["either"].get<double>(), 0.95) << s["coverage"].dump();
+  // μs = μk = 1 on every body: nothing can stick and slip, so the ground truth sees no onset
+  // (whatever the force-drop detector reports)
+  EXPECT_EQ(s["stick_slip_truth"]["left"]["slip_onsets"], 0);
+  EXPECT_EQ(s["stick_slip_truth"]["right"]["slip_onsets"], 0);
   EXPECT_EQ(s["grasp_lost_events"].get<int>(), 0) << s.dump(2);
   // the ball stays where the hand holds it (it rolls in place, it is not pushed off the palm)
   EXPECT_LT(s["object_final_offset_m"].get<double>(), 0.005);
@@ -116,6 +120,27 @@ TEST(Exploration, RidgeIsCrossedByHoppingThenTheWorkspaceEndsTheRun) {
     if (e["event"] == "exploration_terminated")
       stalled = e["detail"].get<std::string>().find("could plan less than 2 deg") != std::string::npos;
   EXPECT_TRUE(stalled);
+  // The stick-slip ground truth beside the detector (world friction state, μs 1.0 / μk 0.8): it
+  // agrees with its own event lines, and the flat left pad does stick and slip while it slides.
+  const nlohmann::json& truth = s["stick_slip_truth"];
+  long onset_lines = 0, stick_slip_lines = 0;
+  for (const nlohmann::json& e : read_events(dir + "/events.jsonl"))
+    if (e["event"] == "slip_onset_true") {
+      ++onset_lines;
+      stick_slip_lines += e["stick_slip"].get<bool>() ? 1 : 0;
+      if (e["stick_slip"].get<bool>()) EXPECT_LT(e["stick_before_s"].get<double>(), 0.2) << e.dump();
+    }
+  long onsets = 0, stick_slip = 0;
+  for (const char* f : {"left", "right"}) {
+    onsets += truth[f]["slip_onsets"].get<long>();
+    stick_slip += truth[f]["stick_slip_onsets"].get<long>();
+    EXPECT_EQ(truth[f]["stick_slip_onsets"].get<long>(), truth[f]["stick_slip_onsets_near_features"].get<long>() +
+                                                             truth[f]["stick_slip_onsets_elsewhere"].get<long>());
+    EXPECT_LE(truth[f]["detected_matching_a_true_onset"].get<long>(), truth[f]["detected_events"].get<long>());
+  }
+  EXPECT_EQ(onsets, onset_lines);
+  EXPECT_EQ(stick_slip, stick_slip_lines);
+  EXPECT_GT(truth["left"]["stick_slip_onsets"].get<long>(), 5) << truth.dump(1);
 }
 
 // The radius estimate's spread over seeds against the SCIENCE.md §2.4 limit the estimator

@@ -11,6 +11,7 @@
 #include "runner/output_files.h"
 #include "runner/run_stats.h"
 #include "runner/sensor_set.h"
+#include "runner/slip_truth.h"
 #include "runner/tactile_scoring.h"
 #include "runner/stick_slip_monitor.h"
 #include "world/world.h"
@@ -222,23 +223,18 @@ class Coverage {
   }
   // p_WC on the object surface; X_WO the object's true pose (scoring uses the truth).
   void touch(int finger, Vec2 p_WC, const haptex_pose2& X_WO) {
-    const double c = std::cos(X_WO.theta_rad), s = std::sin(X_WO.theta_rad);
-    const Vec2 d{p_WC.x - X_WO.x_m, p_WC.y - X_WO.y_m};
-    const Vec2 p_O{c * d.x + s * d.y, -s * d.x + c * d.y};
-    size_t best = 0;
-    double best_d2 = kInf;
-    for (size_t i = 0; i < contour_.points_O.size(); ++i) {
-      const double dx = contour_.points_O[i].x - p_O.x, dy = contour_.points_O[i].y - p_O.y;
-      const double d2 = dx * dx + dy * dy;
-      if (d2 < best_d2) {
-        best_d2 = d2;
-        best = i;
-      }
-    }
-    if (contour_.points_O.empty() || best_d2 > 3e-3 * 3e-3) return;  // not on the surface
-    const int bin = std::min(num_bins_ - 1, static_cast<int>(contour_.arc_length_m[best] / 1e-3));
+    const long best = nearest_sample(p_WC, X_WO);
+    if (best < 0) return;  // not on the surface
+    const int bin = std::min(num_bins_ - 1, static_cast<int>(contour_.arc_length_m[static_cast<size_t>(best)] / 1e-3));
     bins_[static_cast<size_t>(finger)][static_cast<size_t>(bin)] = 1;
   }
+  // Where p_WC (on the object surface) lies along the true contour; NaN when it is not within
+  // 3 mm of it. X_WO: the object's true pose.
+  double arc_length_at(Vec2 p_WC, const haptex_pose2& X_WO) const {
+    const long best = nearest_sample(p_WC, X_WO);
+    return best < 0 ? std::numeric_limits<double>::quiet_NaN() : contour_.arc_length_m[static_cast<size_t>(best)];
+  }
+  const TrueContour& contour() const { return contour_; }
   double fraction(int finger) const {
     long n = 0;
     for (const char b : bins_[static_cast<size_t>(finger)]) n += b;
@@ -253,6 +249,25 @@ class Coverage {
   int num_bins() const { return num_bins_; }
 
  private:
+  // The contour sample nearest to p_WC, or -1 when none is within 3 mm.
+  long nearest_sample(Vec2 p_WC, const haptex_pose2& X_WO) const {
+    const double c = std::cos(X_WO.theta_rad), s = std::sin(X_WO.theta_rad);
+    const Vec2 d{p_WC.x - X_WO.x_m, p_WC.y - X_WO.y_m};
+    const Vec2 p_O{c * d.x + s * d.y, -s * d.x + c * d.y};
+    size_t best = 0;
+    double best_d2 = kInf;
+    for (size_t i = 0; i < contour_.points_O.size(); ++i) {
+      const double dx = contour_.points_O[i].x - p_O.x, dy = contour_.points_O[i].y - p_O.y;
+      const double d2 = dx * dx + dy * dy;
+      if (d2 < best_d2) {
+        best_d2 = d2;
+        best = i;
+      }
+    }
+    if (contour_.points_O.empty() || best_d2 > 3e-3 * 3e-3) return -1;
+    return static_cast<long>(best);
+  }
+
   TrueContour contour_;
   int num_bins_ = 1;
   std::array<std::vector<char>, 2> bins_;
@@ -555,6 +570,11 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
   SensorSet sensors(config, registry, trial_rng);
   if (write) sensors.open_tactile_log(dir);
   Coverage coverage(config.scene.object);
+  SlipTruth slip_truth = [&coverage] {
+    std::vector<double> features_m;
+    for (const TrueFeature& feature : coverage.contour().features) features_m.push_back(feature.arc_length_m);
+    return SlipTruth(SlipTruthConfig{}, std::move(features_m), coverage.perimeter_m());
+  }();
   // what the hand learns about the object from touch (object_model.json, summary "object_model")
   PluginInstance estimator = PluginInstance::create(estimator_plugin, estimator_params);
   ObjectModelBuilder object_model(config, &estimator);
@@ -1015,10 +1035,30 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
     }
     // stick-slip of the sliding finger, while it slides (phase changes and start-up ramps move
     // the forces too, and are not stick-slip)
-    for (int f = 0; f < 2; ++f)
-      if (out.roles.moving_finger == f && t_move > 0)
-        if (const auto e = stick_slip.update(view.time_s, f, after.tip_tangential_N[f], after.tip_normal_N[f]))
-          events.write(event_json(view, "stick_slip", e->details()));
+    for (int f = 0; f < 2; ++f) {
+      if (out.roles.moving_finger != f || t_move <= 0) {
+        slip_truth.unwatch(f);
+        continue;
+      }
+      if (const auto e = stick_slip.update(view.time_s, f, after.tip_tangential_N[f], after.tip_normal_N[f])) {
+        events.write(event_json(view, "stick_slip", e->details()));
+        slip_truth.add_detected(f, e->time_s);
+      }
+      // the truth beside it: the world's stick/slip state of this pad's pair with the object
+      World::FrictionPair pair;
+      const bool tracked = world.fingertip_friction_pair(f, pair);
+      if (slip_truth.update(view.time_s, f, tracked, tracked && pair.slipping, tracked ? pair.transitions : 0)) {
+        slip_truth.locate_onset(f, after.tip_touch[f] ? coverage.arc_length_at(after.p_WC_tip[f], view.X_WO)
+                                                       : std::numeric_limits<double>::quiet_NaN());
+        if (const SlipTruth::Onset* o = slip_truth.last_onset(f))
+          events.write(event_json(view, "slip_onset_true",
+                                  {{"finger", kFingerNames[f]},
+                                   {"stick_before_s", finite_or_null(o->stick_before_s)},
+                                   {"stick_slip", o->stick_slip},
+                                   {"arc_length_m", finite_or_null(o->arc_length_m)},
+                                   {"feature_distance_m", finite_or_null(o->feature_distance_m)}}));
+      }
+    }
     for (int f = 0; f < 2; ++f) {
       if (after.tip_touch[f]) coverage.touch(f, after.p_WC_tip[f], view.X_WO);
       if (after.tip_touch[f] != tip_in_contact_logged[f]) {
@@ -1190,6 +1230,7 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
   summary["stick_slip_events"] = {{"left", stick_slip.events(0)}, {"right", stick_slip.events(1)},
                                   {"note", "detected from the tips' tangential force (haptex/stick_slip.hpp force-drop detector); "
                                            "each is a stick_slip line in events.jsonl"}};
+  summary["stick_slip_truth"] = slip_truth.summary();
   if (tactile_sensor >= 0)
     summary["tactile_localisation"] = {{"left", tactile_score[0].json()}, {"right", tactile_score[1].json()},
                                        {"note", "image centroid vs the exact contact on the pad (across the pad), over the "

@@ -1113,6 +1113,19 @@ std::vector<World::FrictionPair> World::friction_pairs() const {
   return out;
 }
 
+bool World::fingertip_friction_pair(int finger, FrictionPair& out) const {
+  const auto is_pad = [finger](const haptex_body_ref& r) {
+    return r.kind == HAPTEX_BODY_FINGER_LINK && r.finger == finger && r.link == HAPTEX_JOINTS_PER_FINGER - 1;
+  };
+  for (const auto& p : impl_->friction.pairs()) {
+    const bool pad_object = (is_pad(p.a) && p.b.kind == HAPTEX_BODY_OBJECT) || (is_pad(p.b) && p.a.kind == HAPTEX_BODY_OBJECT);
+    if (!pad_object) continue;
+    out = FrictionPair{p.a, p.b, p.slipping, p.mu, p.tangential_speed_m_s, p.transitions};
+    return true;
+  }
+  return false;
+}
+
 World::OutOfPlane World::object_out_of_plane() const {
   const btRigidBody& o = *impl_->object;
   const btQuaternion q = o.getWorldTransform().getRotation();

@@ -143,6 +143,10 @@ class World {
     long transitions = 0;               // stick <-> slip changes since the pair made contact
   };
   std::vector<FrictionPair> friction_pairs() const;
+  // The pair between finger `finger`'s distal link (its pad) and the object, without allocating
+  // (the runner asks every tick): false when that pair is not in contact or has μs = μk (then it
+  // cannot stick and slip).
+  bool fingertip_friction_pair(int finger, FrictionPair& out) const;
 
   // Ground truth for tests: the object's out-of-plane state, which the planar lock (linear factor
   // (1, 1, 0), angular factor (0, 0, 1)) should keep at exactly zero. quat_x/quat_y are the x and y
