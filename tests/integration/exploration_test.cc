@@ -60,6 +60,10 @@ TEST(Exploration, BallTurnsAFullRevolutionWithoutLosingTheGrasp) {
   // (whatever the force-drop detector reports)
   EXPECT_EQ(s["stick_slip_truth"]["left"]["slip_onsets"], 0);
   EXPECT_EQ(s["stick_slip_truth"]["right"]["slip_onsets"], 0);
+  // ... and the detector claims none either: its single force drops (start-up transients) are
+  // counted as isolated, not reported as stick-slip
+  EXPECT_EQ(s["stick_slip_events"]["left"], 0) << s["stick_slip_events"].dump();
+  EXPECT_EQ(s["stick_slip_events"]["right"], 0) << s["stick_slip_events"].dump();
   EXPECT_EQ(s["grasp_lost_events"].get<int>(), 0) << s.dump(2);
   // the ball stays where the hand holds it (it rolls in place, it is not pushed off the palm)
   EXPECT_LT(s["object_final_offset_m"].get<double>(), 0.005);

@@ -1040,9 +1040,9 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
         slip_truth.unwatch(f);
         continue;
       }
-      if (const auto e = stick_slip.update(view.time_s, f, after.tip_tangential_N[f], after.tip_normal_N[f])) {
-        events.write(event_json(view, "stick_slip", e->details()));
-        slip_truth.add_detected(f, e->time_s);
+      for (const StickSlipEvent& e : stick_slip.update(view.time_s, f, after.tip_tangential_N[f], after.tip_normal_N[f])) {
+        events.write(event_json(view, "stick_slip", e.details()));
+        slip_truth.add_detected(f, e.time_s);
       }
       // the truth beside it: the world's stick/slip state of this pad's pair with the object
       World::FrictionPair pair;
@@ -1228,8 +1228,10 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
     if (normal_force_sq_error[f].count)
       summary["moving_finger_normal_force_N"][kFingerNames[f]]["rms_error"] = std::sqrt(normal_force_sq_error[f].mean());
   summary["stick_slip_events"] = {{"left", stick_slip.events(0)}, {"right", stick_slip.events(1)},
-                                  {"note", "detected from the tips' tangential force (haptex/stick_slip.hpp force-drop detector); "
-                                           "each is a stick_slip line in events.jsonl"}};
+                                  {"isolated_drops", {{"left", stick_slip.isolated_drops(0)}, {"right", stick_slip.isolated_drops(1)}}},
+                                  {"note", "detected from the sliding tip's tangential force (haptex/stick_slip.hpp force-drop detector), "
+                                           "reported only in trains (another drop within 0.25 s; isolated drops are counted, "
+                                           "not reported); each is a stick_slip line in events.jsonl"}};
   summary["stick_slip_truth"] = slip_truth.summary();
   if (tactile_sensor >= 0)
     summary["tactile_localisation"] = {{"left", tactile_score[0].json()}, {"right", tactile_score[1].json()},

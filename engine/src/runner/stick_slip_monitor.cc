@@ -41,6 +41,9 @@ StickSlipMonitor::StickSlipMonitor(const StickSlipMonitorConfig& config) : c_(co
   if (!positive(c_.max_drop_duration_s))
     throw std::invalid_argument("StickSlipMonitorConfig::max_drop_duration_s = " +
                                 std::to_string(c_.max_drop_duration_s) + "; violated constraint > 0");
+  if (!(c_.train_gap_s >= 0.0 && std::isfinite(c_.train_gap_s)))
+    throw std::invalid_argument("StickSlipMonitorConfig::train_gap_s = " + std::to_string(c_.train_gap_s) +
+                                "; violated constraint >= 0");
   if (!positive(c_.spectral_window_s))
     throw std::invalid_argument("StickSlipMonitorConfig::spectral_window_s = " +
                                 std::to_string(c_.spectral_window_s) + "; violated constraint > 0");
@@ -50,6 +53,9 @@ StickSlipMonitor::StickSlipMonitor(const StickSlipMonitorConfig& config) : c_(co
 }
 
 void StickSlipMonitor::restart(Finger& f) const {
+  if (f.held) ++f.isolated;  // contact lost before a second drop: it stays alone
+  f.held = false;
+  f.last_reported_time_s = stick_slip::kNaN;
   f.detector.reset();
   f.ring_head = f.ring_count = 0;
   f.pending = false;
@@ -57,17 +63,26 @@ void StickSlipMonitor::restart(Finger& f) const {
   f.normal_count = 0;
 }
 
+long StickSlipMonitor::isolated_drops(int finger) const {
+  return finger >= 0 && finger < static_cast<int>(fingers_.size()) ? fingers_[static_cast<size_t>(finger)].isolated : 0;
+}
+
 long StickSlipMonitor::events(int finger) const {
   return finger >= 0 && finger < static_cast<int>(fingers_.size()) ? fingers_[static_cast<size_t>(finger)].events : 0;
 }
 
-std::optional<StickSlipEvent> StickSlipMonitor::update(double time_s, int finger, double tangential_N,
-                                                       double normal_N) {
-  if (finger < 0 || finger >= static_cast<int>(fingers_.size())) return std::nullopt;
+StickSlipReady StickSlipMonitor::update(double time_s, int finger, double tangential_N, double normal_N) {
+  StickSlipReady ready;
+  if (finger < 0 || finger >= static_cast<int>(fingers_.size())) return ready;
   Finger& f = fingers_[static_cast<size_t>(finger)];
   if (!(normal_N >= c_.min_normal_N) || !std::isfinite(tangential_N) || !std::isfinite(normal_N)) {
-    if (f.detector.drop_count() > 0 || f.ring_count > 0 || f.pending) restart(f);
-    return std::nullopt;
+    if (f.detector.drop_count() > 0 || f.ring_count > 0 || f.pending || f.held) restart(f);
+    return ready;
+  }
+  // a held drop with no second one within the gap stays alone
+  if (f.held && time_s - f.held_event.time_s > c_.train_gap_s) {
+    f.held = false;
+    ++f.isolated;
   }
   const double ft = std::abs(tangential_N);
   f.ring[static_cast<size_t>(f.ring_head)] = ft;
@@ -80,12 +95,12 @@ std::optional<StickSlipEvent> StickSlipMonitor::update(double time_s, int finger
     f.normal_sum_N = 0.0;
     f.normal_count = 0;
   }
-  if (!f.pending) return std::nullopt;
+  if (!f.pending) return ready;
   f.normal_sum_N += normal_N;
   ++f.normal_count;
   // (a small allowance so that a duration of exactly N ticks is not missed by rounding)
   const bool timed_out = time_s - f.detect_time_s >= c_.max_drop_duration_s - 1e-9 * c_.sample_period_s;
-  if (f.detector.in_drop() && !timed_out) return std::nullopt;
+  if (f.detector.in_drop() && !timed_out) return ready;
 
   StickSlipEvent e;
   e.finger = finger;
@@ -107,8 +122,24 @@ std::optional<StickSlipEvent> StickSlipMonitor::update(double time_s, int finger
   e.spectral_index = s.index;
   f.pending = false;
   f.last_event_time_s = f.detect_time_s;
+  // report it as part of a train, or hold it for a second drop
+  const bool continues_train = std::isfinite(f.last_reported_time_s) && e.time_s - f.last_reported_time_s <= c_.train_gap_s;
+  const bool completes_train = f.held && e.time_s - f.held_event.time_s <= c_.train_gap_s;
+  if (c_.train_gap_s > 0.0 && !continues_train && !completes_train) {
+    if (f.held) ++f.isolated;  // (cannot happen: an expired hold is counted above)
+    f.held = true;
+    f.held_event = e;
+    return ready;
+  }
+  if (f.held) {
+    ready.events[static_cast<size_t>(ready.count++)] = f.held_event;
+    f.held = false;
+    ++f.events;
+  }
+  ready.events[static_cast<size_t>(ready.count++)] = e;
   ++f.events;
-  return e;
+  f.last_reported_time_s = e.time_s;
+  return ready;
 }
 
 }  // namespace haptex

@@ -15,7 +15,14 @@
 //    with the spectral index and peak frequency (5–200 Hz) of |f_t| over the last
 //    spectral_window_s, the time since the finger's previous event, and μs − μk ≈ |ΔF|/(2N)
 //    (SCIENCE §5.1) with N the mean normal force during the drop. A drop during which the contact
-//    was lost is dropped with the detector's state.
+//    was lost is dropped with the detector's state;
+//  - stick-slip is an oscillation, so a drop is reported only as part of a train: when another
+//    drop of the same finger (in the same contact) follows or precedes it within train_gap_s. The
+//    first drop of a train is held until the second arrives, and both are reported then; a drop
+//    that stays alone is counted as an isolated drop, not reported (train_gap_s = 0: every drop is
+//    reported at once). Measured against the world's own stick/slip state (runner/slip_truth.h):
+//    on the plain ball (μs = μk, nothing can stick and slip) 10 single drops in 20 s, all false;
+//    on the ridge run 8 of 20 reported drops had no true slip onset, 3 of 15 with trains.
 // Pure function of the samples fed (no clock, no randomness); allocation free after construction.
 #pragma once
 
@@ -45,6 +52,7 @@ struct StickSlipMonitorConfig {
   double spectral_window_s = 0.5;     // at most 512 samples (0.512 s at 1 kHz)
   double spectral_low_Hz = 5.0;
   double spectral_high_Hz = 200.0;
+  double train_gap_s = 0.25;          // drops further apart than this are isolated; >= 0
 };
 
 struct StickSlipEvent {
@@ -63,16 +71,30 @@ struct StickSlipEvent {
   nlohmann::json details() const;
 };
 
+// The events one update() made due: none, one, or two (the held first drop of a train and the
+// drop that made it one). Iterable; has_value() and * / -> give the first, as with std::optional.
+struct StickSlipReady {
+  int count = 0;
+  std::array<StickSlipEvent, 2> events{};
+  bool has_value() const { return count > 0; }
+  explicit operator bool() const { return count > 0; }
+  const StickSlipEvent& operator*() const { return events[0]; }
+  const StickSlipEvent* operator->() const { return &events[0]; }
+  const StickSlipEvent* begin() const { return events.data(); }
+  const StickSlipEvent* end() const { return events.data() + count; }
+};
+
 class StickSlipMonitor {
  public:
   // @throws std::invalid_argument for an invalid configuration (the detector's message).
   explicit StickSlipMonitor(const StickSlipMonitorConfig& config = {});
 
-  // One sample of finger `finger` (0 or 1; others are ignored). Returns the event whose drop
-  // ended at this sample, if any.
-  std::optional<StickSlipEvent> update(double time_s, int finger, double tangential_N, double normal_N);
+  // One sample of finger `finger` (0 or 1; others are ignored). Returns the events due at this
+  // sample: the drop that ended here when it belongs to a train, and the train's held first drop.
+  StickSlipReady update(double time_s, int finger, double tangential_N, double normal_N);
 
-  long events(int finger) const;  // reported so far
+  long events(int finger) const;          // reported so far
+  long isolated_drops(int finger) const;  // drops with no other within train_gap_s (not reported)
 
  private:
   struct Finger {
@@ -84,8 +106,12 @@ class StickSlipMonitor {
     double detect_time_s = 0.0;
     double normal_sum_N = 0.0;
     long normal_count = 0;
-    double last_event_time_s = stick_slip::kNaN;
+    double last_event_time_s = stick_slip::kNaN;  // the last drop's (reported or not)
     long events = 0;
+    bool held = false;                // a drop waiting for a second one within train_gap_s
+    StickSlipEvent held_event{};
+    double last_reported_time_s = stick_slip::kNaN;
+    long isolated = 0;
   };
   void restart(Finger& f) const;
 

@@ -55,8 +55,8 @@ TEST(StickSlipMonitor, OneEventPerSlipWithTheOraclesDropFrequencyAndInterval) {
     for (long i = 0; i < std::lround(duration / kDt); ++i) {
       const double t = static_cast<double>(i) * kDt;
       // the left finger slides with stick-slip (friction pointing along −t: the sign is ignored)
-      const auto e = monitor.update(t, 0, -(sawtooth_N(o, t) + noise(rng)), o.N + noise(rng));
-      if (e && e->time_s >= warmup) events.push_back(*e);
+      for (const StickSlipEvent& e : monitor.update(t, 0, -(sawtooth_N(o, t) + noise(rng)), o.N + noise(rng)))
+        if (e.time_s >= warmup) events.push_back(e);
       EXPECT_FALSE(monitor.update(t, 1, 0.1 + noise(rng), 0.3 + noise(rng)).has_value());  // right: steady
     }
     const double expected = (duration - warmup) / o.period();
@@ -112,6 +112,7 @@ TEST(StickSlipMonitor, ADropThatDoesNotRecoverIsReportedAfterTheTimeout) {
   StickSlipMonitorConfig c;
   ASSERT_EQ(c.drop.highpass_Hz, 0.0);  // (with a high-pass the step would recover by itself)
   c.max_drop_duration_s = 0.05;
+  c.train_gap_s = 0.0;  // report single drops (by default one alone is not stick-slip)
   StickSlipMonitor monitor(c);
   std::vector<StickSlipEvent> events;
   for (long i = 0; i < 1000; ++i) {
@@ -136,7 +137,8 @@ TEST(StickSlipMonitor, SameSamplesGiveTheSameEventsAndJson) {
     std::vector<std::string> lines;
     for (long i = 0; i < 2000; ++i) {
       const double t = static_cast<double>(i) * kDt;
-      if (auto e = monitor.update(t, 1, sawtooth_N(o, t) + noise(rng), 0.3)) lines.push_back(e->details().dump());
+      for (const StickSlipEvent& e : monitor.update(t, 1, sawtooth_N(o, t) + noise(rng), 0.3))
+        lines.push_back(e.details().dump());
     }
     return lines;
   };
@@ -151,12 +153,45 @@ TEST(StickSlipMonitor, SameSamplesGiveTheSameEventsAndJson) {
   EXPECT_TRUE(first["interval_s"].is_null());  // the first event of the finger
 }
 
+// Stick-slip is an oscillation: one drop alone (a step down of the friction force, a start-up
+// transient) is counted but not reported; two within train_gap_s are both reported, the first
+// when the second has ended; later drops of the train at once.
+TEST(StickSlipMonitor, OnlyDropsInATrainAreReported) {
+  StickSlipMonitorConfig c;
+  c.max_drop_duration_s = 0.05;
+  StickSlipMonitor monitor(c);
+  // 0.2 N steps down (each reported after the 50 ms timeout) and back up 0.1 s later: drops at
+  // 0.5 s (alone), then 2.0, 2.2, 2.4 s (a train: 0.2 s apart, within the 0.25 s gap)
+  auto force = [](double t) {
+    for (double t0 : {0.5, 2.0, 2.2, 2.4})
+      if (t >= t0 && t < t0 + 0.1) return 0.1;
+    return 0.3;
+  };
+  std::vector<std::pair<double, double>> reported;  // (sample time, event time)
+  for (long i = 0; i < 3000; ++i) {
+    const double t = static_cast<double>(i) * kDt;
+    for (const StickSlipEvent& e : monitor.update(t, 0, force(t), 0.3)) reported.emplace_back(t, e.time_s);
+  }
+  ASSERT_EQ(reported.size(), 3u);
+  EXPECT_NEAR(reported[0].second, 2.0, 0.01);
+  EXPECT_NEAR(reported[1].second, 2.2, 0.01);
+  EXPECT_EQ(reported[0].first, reported[1].first);  // held until the second drop was due
+  EXPECT_NEAR(reported[1].first, 2.25, 2e-3);
+  EXPECT_NEAR(reported[2].second, 2.4, 0.01);
+  EXPECT_NEAR(reported[2].first, 2.45, 2e-3);  // at once: the train goes on
+  EXPECT_EQ(monitor.events(0), 3);
+  EXPECT_EQ(monitor.isolated_drops(0), 1);  // the one at 0.5 s
+}
+
 TEST(StickSlipMonitor, RejectsABadConfiguration) {
   StickSlipMonitorConfig c;
   c.sample_period_s = 0.0;
   EXPECT_THROW(StickSlipMonitor{c}, std::invalid_argument);
   c = {};
   c.max_drop_duration_s = -1.0;
+  EXPECT_THROW(StickSlipMonitor{c}, std::invalid_argument);
+  c = {};
+  c.train_gap_s = -0.1;
   EXPECT_THROW(StickSlipMonitor{c}, std::invalid_argument);
 }
 
