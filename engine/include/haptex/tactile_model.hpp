@@ -231,12 +231,13 @@ inline double parabolic_peak_offset(double a, double b, double c) {
 // contact take 2 evaluations; plain sphere tracing took 3–4, and stalls on rays grazing a wall.
 // A ray from outside that has not converged after max_iterations (creeping along a wall it
 // passes) is counted as a miss (+inf).
+// ray_gap_from_m: the same, given f0 = sdf(px, py, pz) already evaluated (the same value, bit for
+// bit, as ray_gap_m computes).
 template <class Sdf>
-inline double ray_gap_m(Sdf&& sdf, double px, double py, double pz, double nx, double ny,
-                        double max_gap_m, double cutoff_m = kInf, double tol_m = 1e-9,
-                        int max_iterations = 32) {
+inline double ray_gap_from_m(Sdf&& sdf, double px, double py, double pz, double nx, double ny, double f0,
+                             double max_gap_m, double cutoff_m = kInf, double tol_m = 1e-9,
+                             int max_iterations = 32) {
   double t0 = 0.0;
-  double f0 = sdf(px, py, pz);
   if (std::abs(f0) < tol_m) return 0.0;
   if (!std::isfinite(f0)) return kInf;
   // outside, the empty ball of radius f0 proves gap >= f0 (inside, f0 < 0 bounds it from above)
@@ -285,6 +286,13 @@ inline double ray_gap_m(Sdf&& sdf, double px, double py, double pz, double nx, d
   // not converged (a ray creeping along a wall): from outside, counted as a miss; from inside,
   // the last point, which lies between the start and the exit
   return side > 0.0 ? kInf : t1;
+}
+
+template <class Sdf>
+inline double ray_gap_m(Sdf&& sdf, double px, double py, double pz, double nx, double ny,
+                        double max_gap_m, double cutoff_m = kInf, double tol_m = 1e-9,
+                        int max_iterations = 32) {
+  return ray_gap_from_m(sdf, px, py, pz, nx, ny, sdf(px, py, pz), max_gap_m, cutoff_m, tol_m, max_iterations);
 }
 
 // Planar rigid transform helper: (x, y, theta) of frame B in frame A.
@@ -368,15 +376,27 @@ class PadRays {
     const size_t i = static_cast<size_t>(iu);
     const double v = v_[static_cast<size_t>(iv)];
     if (!on_pad_[i] || std::abs(v) > half_depth_m_) return kInf;
-    if (column_epoch_[i] != epoch_) {
-      const double c = cos_, s = sin_;
-      px_[i] = pose_.x_m + c * tx_[i] - s * ty_[i];
-      py_[i] = pose_.y_m + s * tx_[i] + c * ty_[i];
-      nx_[i] = c * tnx_[i] - s * tny_[i];
-      ny_[i] = s * tnx_[i] + c * tny_[i];
-      column_epoch_[i] = epoch_;
-    }
+    ray(i);
     return ray_gap_m(sdf, px_[i], py_[i], v, nx_[i], ny_[i], max_gap_m, cutoff_m);
+  }
+
+  // The signed distance sdf(p) at the pad point of cell (iu, iv), +inf off the pad: the first
+  // evaluation gap_m makes, which gap_from_m then continues from.
+  template <class Sdf>
+  double surface_distance_m(Sdf&& sdf, int iu, int iv) const {
+    const size_t i = static_cast<size_t>(iu);
+    const double v = v_[static_cast<size_t>(iv)];
+    if (!on_pad_[i] || std::abs(v) > half_depth_m_) return kInf;
+    ray(i);
+    return sdf(px_[i], py_[i], v);
+  }
+  // gap_m(sdf, iu, iv, ...), given f0 = surface_distance_m(sdf, iu, iv) (the same value, bit for
+  // bit, one evaluation fewer). @pre the cell is on the pad.
+  template <class Sdf>
+  double gap_from_m(Sdf&& sdf, int iu, int iv, double f0, double max_gap_m, double cutoff_m = kInf) const {
+    const size_t i = static_cast<size_t>(iu);
+    ray(i);
+    return ray_gap_from_m(sdf, px_[i], py_[i], v_[static_cast<size_t>(iv)], nx_[i], ny_[i], f0, max_gap_m, cutoff_m);
   }
 
   // Coordinates in A of a point given in T (x_T, y_T): u (flat: y_T; round: arc length of its
@@ -386,6 +406,17 @@ class PadRays {
   }
 
  private:
+  // Column i's ray point and normal in O for the current pose (computed once per pose).
+  void ray(size_t i) const {
+    if (column_epoch_[i] == epoch_) return;
+    const double c = cos_, s = sin_;
+    px_[i] = pose_.x_m + c * tx_[i] - s * ty_[i];
+    py_[i] = pose_.y_m + s * tx_[i] + c * ty_[i];
+    nx_[i] = c * tnx_[i] - s * tny_[i];
+    ny_[i] = s * tnx_[i] + c * tny_[i];
+    column_epoch_[i] = epoch_;
+  }
+
   std::vector<double> u_, v_;
   std::vector<double> tx_, ty_, tnx_, tny_;  // per column, in T
   // per column, in O, for the pose of epoch column_epoch_[i] (filled on demand by gap_m)

@@ -39,6 +39,48 @@ PadContactTruth true_pad_contact(const ObjectDistanceField& field, const haptex_
 
   double w_sum = 0.0, wu_sum = 0.0, deepest = -tac::kInf;
   int first_in = -1, last_in = -1, best = -1;
+
+  // The overlap first. Only rays that start inside the object (g < 0) contribute to it, so the
+  // others need no march: a ray whose pad point lies at distance f0 > 0 outside proves, because
+  // the distance is 1-Lipschitz, that every pad point within f0 of it is outside too, and pad
+  // points u_j − u_i apart are at most that far apart (a chord of the round pad is shorter than
+  // its arc), so those rays are skipped. The overlapping rays are the same, in the same order,
+  // with the same gaps as in the full scan below, so the sums are the same bits.
+  for (int i = 0; i < n;) {
+    const double f0 = rays.surface_distance_m(sdf, i, 0);
+    if (f0 > 0.0 && f0 < tac::kInf) {
+      // (a relative and an absolute margin: the pad points carry rounding errors of ~1e-17 m)
+      const double reach = f0 * (1.0 - 1e-9) - 1e-12;
+      const double u_i = grid_u[static_cast<size_t>(i)];
+      do {
+        ++i;
+      } while (i < n && grid_u[static_cast<size_t>(i)] - u_i < reach);
+      continue;
+    }
+    const double g = rays.gap_from_m(sdf, i, 0, f0, max_gap_m);
+    if (g < 0.0) {
+      w_sum += -g;
+      wu_sum += -g * grid_u[static_cast<size_t>(i)];
+      deepest = std::max(deepest, -g);
+      if (first_in < 0) first_in = i;
+      last_in = i;
+    }
+    ++i;
+  }
+  if (w_sum > 0.0) {
+    out.in_contact = true;
+    out.penetrating = true;
+    out.u_m = wu_sum / w_sum;
+    out.max_penetration_m = deepest;
+    out.overlap_length_m = grid_u[static_cast<size_t>(last_in)] - grid_u[static_cast<size_t>(first_in)];
+    return out;
+  }
+
+  // no overlap: every ray, for the closest point
+  w_sum = 0.0;
+  wu_sum = 0.0;
+  deepest = -tac::kInf;
+  first_in = last_in = -1;
   std::vector<double> gaps(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) {
     const double g = rays.gap_m(sdf, i, 0, max_gap_m);

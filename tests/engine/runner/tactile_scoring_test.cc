@@ -11,7 +11,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <vector>
 
 namespace haptex {
@@ -95,6 +97,115 @@ TEST(TruePadContact, NearButNotTouchingGivesTheClosestPointAndFarGivesNone) {
   const PadContactTruth far = true_pad_contact(field, flat_pad(-kBall_m - 5e-3, 0.06, 0.0), X_WO);
   EXPECT_FALSE(far.in_contact);
   EXPECT_TRUE(std::isnan(far.u_m));
+}
+
+// The previous true_pad_contact, which marched every ray: the skipping scan must give the same
+// bits (the overlap's sums run over the same rays in the same order).
+PadContactTruth full_scan_pad_contact(const ObjectDistanceField& field, const haptex_finger_state& finger,
+                                      const haptex_pose2& X_WO, double resolution_m = 2.5e-5,
+                                      double max_gap_m = 1e-3) {
+  namespace tac = haptex::tactile;
+  PadContactTruth out;
+  const bool round = finger.tip_shape == HAPTEX_TIP_ROUND && finger.tip_radius_m > 0.0;
+  const double R = finger.tip_radius_m, hw = finger.tip_half_width_m;
+  const double u_max = round ? R * std::asin(std::min(1.0, hw / R)) : hw;
+  const int n = std::max(3, static_cast<int>(std::floor(2.0 * u_max / resolution_m)) + 1);
+  std::vector<double> grid_u(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) grid_u[static_cast<size_t>(i)] = -u_max + 2.0 * u_max * i / (n - 1);
+  tac::PadRays rays(grid_u, std::vector<double>{0.0});
+  rays.set_shape(round, R, hw, tac::kInf);
+  const tac::Pose2d X_OT = tac::relative_pose({X_WO.x_m, X_WO.y_m, X_WO.theta_rad},
+                                              {finger.X_WT.x_m, finger.X_WT.y_m, finger.X_WT.theta_rad});
+  rays.set_pose(X_OT);
+  if (field.signed_distance_m(X_OT.x_m, X_OT.y_m, 0.0) > u_max + max_gap_m) return out;
+  auto sdf = [&field](double x, double y, double z) { return field.signed_distance_m(x, y, z); };
+  double w_sum = 0.0, wu_sum = 0.0, deepest = -tac::kInf;
+  int first_in = -1, last_in = -1, best = -1;
+  std::vector<double> gaps(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const double g = rays.gap_m(sdf, i, 0, max_gap_m);
+    gaps[static_cast<size_t>(i)] = g;
+    if (!std::isfinite(g)) continue;
+    if (best < 0 || g < gaps[static_cast<size_t>(best)]) best = i;
+    if (g < 0.0) {
+      w_sum += -g;
+      wu_sum += -g * grid_u[static_cast<size_t>(i)];
+      deepest = std::max(deepest, -g);
+      if (first_in < 0) first_in = i;
+      last_in = i;
+    }
+  }
+  if (best < 0) return out;
+  out.in_contact = true;
+  if (w_sum > 0.0) {
+    out.penetrating = true;
+    out.u_m = wu_sum / w_sum;
+    out.max_penetration_m = deepest;
+    out.overlap_length_m = grid_u[static_cast<size_t>(last_in)] - grid_u[static_cast<size_t>(first_in)];
+    return out;
+  }
+  double u = grid_u[static_cast<size_t>(best)];
+  if (best > 0 && best < n - 1 && std::isfinite(gaps[static_cast<size_t>(best - 1)]) &&
+      std::isfinite(gaps[static_cast<size_t>(best + 1)])) {
+    const double a = gaps[static_cast<size_t>(best - 1)], b = gaps[static_cast<size_t>(best)],
+                 c = gaps[static_cast<size_t>(best + 1)];
+    const double den = a - 2.0 * b + c;
+    if (den > 0.0) u += std::clamp(0.5 * (a - c) / den, -0.5, 0.5) * (grid_u[1] - grid_u[0]);
+  }
+  out.u_m = u;
+  out.max_penetration_m = -gaps[static_cast<size_t>(best)];
+  return out;
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+TEST(TruePadContact, SkippingScanIsBitIdenticalToTheFullScan) {
+  ObjectConfig ridge;
+  ridge.radius_m = kBall_m;
+  SurfaceFeatureConfig feature;
+  feature.angle_deg = 180.0;  // on the side the pads come from
+  ridge.features.push_back(feature);
+  ObjectConfig box;
+  box.shape = ObjectShape::box;
+  box.size_m = {0.046, 0.046};
+  const ObjectDistanceField fields[] = {ball_field(), ObjectDistanceField(build_object_geometry(ridge)),
+                                        ObjectDistanceField(build_object_geometry(box))};
+  uint64_t state = 12345;
+  auto uniform = [&state](double lo, double hi) {  // SplitMix64-like, fixed
+    state += 0x9E3779B97F4A7C15ull;
+    uint64_t z = state;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return lo + (hi - lo) * static_cast<double>(z >> 11) * 0x1.0p-53;
+  };
+  int penetrating = 0, near = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const ObjectDistanceField& field = fields[k % 3];
+    const haptex_pose2 X_WO{uniform(-0.01, 0.01), uniform(0.04, 0.08), uniform(-3.2, 3.2)};
+    haptex_finger_state f{};
+    const bool round = (k / 3) % 2 == 1;
+    f.tip_shape = round ? HAPTEX_TIP_ROUND : HAPTEX_TIP_FLAT;
+    f.tip_radius_m = round ? 0.025 : 0.0;
+    f.tip_half_width_m = 0.01;
+    // the pad facing the object's centre from about its radius (or the ridge top), some
+    // penetrating, some just off, tilted and shifted
+    const double alpha = uniform(-3.2, 3.2), dist = uniform(kBall_m - 1e-3, kBall_m + 3.5e-3);
+    const double theta = alpha + haptex::tactile::kPi + uniform(-0.3, 0.3);
+    const double shift = uniform(-0.008, 0.008);
+    f.X_WT = {X_WO.x_m + dist * std::cos(alpha) - shift * std::sin(theta),
+              X_WO.y_m + dist * std::sin(alpha) + shift * std::cos(theta), theta};
+    const PadContactTruth a = true_pad_contact(field, f, X_WO), b = full_scan_pad_contact(field, f, X_WO);
+    ASSERT_EQ(a.in_contact, b.in_contact) << k;
+    ASSERT_EQ(a.penetrating, b.penetrating) << k;
+    ASSERT_TRUE(same_bits(a.u_m, b.u_m)) << k << " " << a.u_m << " " << b.u_m;
+    ASSERT_TRUE(same_bits(a.max_penetration_m, b.max_penetration_m)) << k;
+    ASSERT_TRUE(same_bits(a.overlap_length_m, b.overlap_length_m)) << k;
+    penetrating += a.penetrating;
+    near += a.in_contact && !a.penetrating;
+  }
+  EXPECT_GT(penetrating, 300);  // both branches are exercised
+  EXPECT_GT(near, 100);
 }
 
 TEST(TactileLocalisationScore, StatisticsOfKnownErrors) {
