@@ -614,6 +614,24 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
   const std::string planner_reset_error = planner.reset(world.view());
   const size_t first_sensor_column = columns.size();
   for (const std::string& c : sensors.channel_columns()) columns.push_back(c);
+  // The stick-slip detector reads what the hand measures: the fingertip force sensor's tangential
+  // and normal force when the experiment has one (its noise and bandwidth included), else the
+  // world's contact forces on the pads.
+  std::array<int, 2> measured_tangential_channel{-1, -1}, measured_normal_channel{-1, -1};
+  for (size_t i = 0; i < config.sensors.size(); ++i) {
+    if (config.sensors[i].name != "haptex.sensor.fingertip_force") continue;
+    const std::vector<std::string>& cc = sensors.channel_columns();
+    for (int f = 0; f < 2; ++f) {
+      const std::string prefix = "sensor" + std::to_string(i) + "_" + kFingerNames[f];
+      for (size_t c = 0; c < cc.size(); ++c) {
+        if (cc[c] == prefix + "_force_tangential_N") measured_tangential_channel[static_cast<size_t>(f)] = static_cast<int>(c);
+        if (cc[c] == prefix + "_force_normal_N") measured_normal_channel[static_cast<size_t>(f)] = static_cast<int>(c);
+      }
+    }
+    break;
+  }
+  std::vector<double> sensor_values(sensors.channel_columns().size(), 0.0);
+  const bool stick_slip_from_sensor = measured_tangential_channel[0] >= 0 || measured_tangential_channel[1] >= 0;
   const size_t first_sharpness_column = columns.size();
   if (tactile_sensor >= 0)
     for (const char* f : kFingerNames)
@@ -1040,7 +1058,14 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
         slip_truth.unwatch(f);
         continue;
       }
-      for (const StickSlipEvent& e : stick_slip.update(view.time_s, f, after.tip_tangential_N[f], after.tip_normal_N[f])) {
+      double tangential_N = after.tip_tangential_N[f], normal_N = after.tip_normal_N[f];
+      const int t_ch = measured_tangential_channel[static_cast<size_t>(f)], n_ch = measured_normal_channel[static_cast<size_t>(f)];
+      if (t_ch >= 0 && n_ch >= 0) {
+        sensors.channel_values(sensor_values.data());
+        tangential_N = sensor_values[static_cast<size_t>(t_ch)];
+        normal_N = sensor_values[static_cast<size_t>(n_ch)];
+      }
+      for (const StickSlipEvent& e : stick_slip.update(view.time_s, f, tangential_N, normal_N)) {
         events.write(event_json(view, "stick_slip", e.details()));
         slip_truth.add_detected(f, e.time_s);
       }
@@ -1229,6 +1254,8 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
       summary["moving_finger_normal_force_N"][kFingerNames[f]]["rms_error"] = std::sqrt(normal_force_sq_error[f].mean());
   summary["stick_slip_events"] = {{"left", stick_slip.events(0)}, {"right", stick_slip.events(1)},
                                   {"isolated_drops", {{"left", stick_slip.isolated_drops(0)}, {"right", stick_slip.isolated_drops(1)}}},
+                                  {"source", stick_slip_from_sensor ? "haptex.sensor.fingertip_force (measured)"
+                                                                    : "the world's pad contact forces (no force sensor)"},
                                   {"note", "detected from the sliding tip's tangential force (haptex/stick_slip.hpp force-drop detector), "
                                            "reported only in trains (another drop within 0.25 s; isolated drops are counted, "
                                            "not reported); each is a stick_slip line in events.jsonl"}};

@@ -21,8 +21,8 @@
 //    first drop of a train is held until the second arrives, and both are reported then; a drop
 //    that stays alone is counted as an isolated drop, not reported (train_gap_s = 0: every drop is
 //    reported at once). Measured against the world's own stick/slip state (runner/slip_truth.h):
-//    on the plain ball (μs = μk, nothing can stick and slip) 10 single drops in 20 s, all false;
-//    on the ridge run 8 of 20 reported drops had no true slip onset, 3 of 15 with trains.
+//    on the plain ball (μs = μk, nothing can stick and slip) single drops — 10 in 20 s — were
+//    all false; on the ridge run 8 of 20 drops had no true slip onset, 3 of 15 in trains.
 // Pure function of the samples fed (no clock, no randomness); allocation free after construction.
 #pragma once
 
