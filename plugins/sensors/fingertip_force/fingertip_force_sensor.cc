@@ -157,8 +157,11 @@ class FingertipForceSensor : public haptex::plugin::Sensor {
     // sensor: first-order low-pass of the truth, then additive noise per axis
     Filter& flt = filters_[static_cast<size_t>(f)];
     const double truth[3] = {fx_T, fy_T, m};
-    const double alpha =
-        bandwidth_Hz_ > 0.0 ? 1.0 - std::exp(-2.0 * kPi * bandwidth_Hz_ * view.time_step_s) : 1.0;
+    if (view.time_step_s != alpha_time_step_s_) {  // (once per time step, not per finger and tick)
+      alpha_time_step_s_ = view.time_step_s;
+      alpha_ = bandwidth_Hz_ > 0.0 ? 1.0 - std::exp(-2.0 * kPi * bandwidth_Hz_ * view.time_step_s) : 1.0;
+    }
+    const double alpha = alpha_;
     for (int i = 0; i < 3; ++i) {
       if (!flt.started) flt.y[i] = truth[i];
       flt.y[i] += alpha * (truth[i] - flt.y[i]);
@@ -187,6 +190,8 @@ class FingertipForceSensor : public haptex::plugin::Sensor {
   double moment_noise_Nm_ = 0.0;
   double bandwidth_Hz_ = 0.0;
   double min_contact_force_N_ = 0.0;
+  double alpha_time_step_s_ = kNaN;  // the time step alpha_ is the low-pass gain of
+  double alpha_ = 1.0;
   std::array<bool, HAPTEX_NUM_FINGERS> enabled_{};
   std::array<Filter, HAPTEX_NUM_FINGERS> filters_{};
   haptex_channels channels_{};

@@ -104,15 +104,18 @@ class TactileArraySensor : public haptex::plugin::Sensor {
     tac::ArrayModel model;
     tac::PadRays rays;
     std::array<tac::GridPoint, HAPTEX_MAX_CONTACTS> seeds{};
+    // round pad: the shape half_arc_rad was computed for (NaN: none yet)
+    double arc_radius_m = kNaN, arc_half_width_m = kNaN, half_arc_rad = kNaN;
   };
 
   // Whether a point (x_T, y_T) of the distal link lies on the pad's surface (within tolerance).
-  static bool on_pad(const haptex_finger_state& finger, bool round, double x_T, double y_T) {
+  // half_arc_rad: asin(min(1, half width / radius)) of a round pad.
+  static bool on_pad(const haptex_finger_state& finger, bool round, double half_arc_rad, double x_T, double y_T) {
     if (!round) return std::abs(x_T) <= kPadTolerance_m && std::abs(y_T) <= finger.tip_half_width_m + kPadTolerance_m;
     const double R = finger.tip_radius_m;
     const double r = std::hypot(x_T + R, y_T);
     return std::abs(r - R) <= kPadTolerance_m && x_T + R > 0.0 &&
-           std::abs(std::atan2(y_T, x_T + R)) * R <= R * std::asin(std::min(1.0, finger.tip_half_width_m / R)) + kPadTolerance_m;
+           std::abs(std::atan2(y_T, x_T + R)) * R <= R * half_arc_rad + kPadTolerance_m;
   }
 
   static std::array<double, HAPTEX_MAX_TACTILE_ELEMENTS> make_nan_block() {
@@ -146,7 +149,14 @@ class TactileArraySensor : public haptex::plugin::Sensor {
     const tac::Pose2d X_WO{view.X_WO.x_m, view.X_WO.y_m, view.X_WO.theta_rad};
     const bool round = finger.tip_shape == HAPTEX_TIP_ROUND && finger.tip_radius_m > 0.0;
     tip.rays.set_shape(round, finger.tip_radius_m, finger.tip_half_width_m, pad_half_depth_m_);
-    tip.rays.set_pose(tac::relative_pose(X_WO, X_WT));
+    const tac::Pose2d X_OT = tac::relative_pose(X_WO, X_WT);
+    tip.rays.set_pose(X_OT);
+    if (round && (finger.tip_radius_m != tip.arc_radius_m || finger.tip_half_width_m != tip.arc_half_width_m)) {
+      // the pad's half arc angle, for on_pad (once per tip shape, not per contact)
+      tip.arc_radius_m = finger.tip_radius_m;
+      tip.arc_half_width_m = finger.tip_half_width_m;
+      tip.half_arc_rad = std::asin(std::min(1.0, finger.tip_half_width_m / finger.tip_radius_m));
+    }
 
     // the normal force this fingertip applied on the object, the contact points on the pad (as
     // search seeds) and their force-weighted mean (the true contact location)
@@ -161,7 +171,7 @@ class TactileArraySensor : public haptex::plugin::Sensor {
       const haptex_vec2 p_W = a_is_tip ? k.p_W_on_a : k.p_W_on_b;
       const double dx = p_W.x - X_WT.x_m, dy = p_W.y - X_WT.y_m;
       const double x_T = c * dx + s * dy, y_T = -s * dx + c * dy;
-      if (!on_pad(finger, round, x_T, y_T)) continue;
+      if (!on_pad(finger, round, tip.half_arc_rad, x_T, y_T)) continue;
       const double u = tip.rays.u_of_point_T(x_T, y_T);
       tip.seeds[static_cast<size_t>(num_seeds++)] = tip.model.nearest_cell(u, k.z_W_m);
       normal_force_N += k.normal_force_N;
@@ -172,7 +182,6 @@ class TactileArraySensor : public haptex::plugin::Sensor {
     if (normal_force_N > 0.0) {
       const haptex_shape_query& q = input.object_shape;
       auto sdf = [&q](double x, double y, double z) { return q.signed_distance_m(q.context, x, y, z); };
-      const tac::Pose2d X_OT = tac::relative_pose(X_WO, X_WT);
       if (std::isnan(sdf(X_OT.x_m, X_OT.y_m, 0.0)))
         throw std::runtime_error("haptex.sensor.tactile_array: the object's shape query returned NaN");
       auto gap = [&](int iu, int iv, double cutoff_m) { return tip.rays.gap_m(sdf, iu, iv, kMaxGap_m, cutoff_m); };
