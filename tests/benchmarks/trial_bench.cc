@@ -14,8 +14,9 @@
 //                                sensors, controller, timeseries/tactile/event logs) through
 //                                run_trial; the per-tick cost is the difference of two lengths,
 //                                (T(N) − T(1)) / (N − 1), which removes set-up and summary.
-//   TactileSensor/...            the tactile plugin alone (both fingertips), both sensors, and
-//                                both with their tactile.csv rows written, on a held-ball view.
+//   TactileSensor/...            the tactile plugin alone (both fingertips), both sensors, the
+//                                force plugin alone, and both with their tactile.csv rows
+//                                written, on a held-ball view (the same work per sensor in each).
 //   TimeseriesRow                one timeseries.csv row of the hold trial's width.
 //   ArcFit50                     one 50-point arc fit (engine/src/estimation).
 //   GraspMargin                  one friction margin as the exploration computes it (cold).
@@ -195,10 +196,17 @@ void BM_Trial(benchmark::State& state, long ticks, bool log) {
   state.SetItemsProcessed(state.iterations() * ticks);
 }
 
+// The hold trial's sensors ([tactile_array, fingertip_force]) on the held view, through the same
+// SensorSet as a trial: `which` 0 = the tactile arrays alone, 1 = both sensors, 2 = the force
+// sensors alone. The three items do the same work per sensor (the same view, plugins, shape query
+// and streams); "tactile alone" measuring more than "tactile + force" is load from other
+// processes (medians of 3 on a shared 2-core machine), not extra work: in instructions
+// (callgrind) the force sensors add about 3 % to the tactile tick.
 // `log`: with tactile.csv open, so each call also formats and writes the two frames' rows.
-void BM_TactileSensor(benchmark::State& state, bool with_force, bool log) {
+void BM_TactileSensor(benchmark::State& state, int which, bool log) {
   ExperimentConfig c = setup().hold;
-  c.sensors.resize(with_force ? 2 : 1);  // [tactile_array] or [tactile_array, fingertip_force]
+  if (which == 0) c.sensors.resize(1);
+  if (which == 2) c.sensors.erase(c.sensors.begin());
   Rng rng(c.seed);
   SensorSet sensors(c, *setup().registry, rng);
   if (log) {
@@ -439,6 +447,7 @@ void print_table(const CollectingReporter& rep) {
   const double tactile_s = rep.median_s("BM_TactileSensor/tactile");
   const double sensors_s = rep.median_s("BM_TactileSensor/tactile+force");
   const double sensors_log_s = rep.median_s("BM_TactileSensor/tactile+force+log");
+  const double force_s = rep.median_s("BM_TactileSensor/force");
   const double row_s = rep.median_s("BM_TimeseriesRow");
   const double margin_s = rep.median_s("BM_GraspMargin");
   const double margin_warm_s = rep.median_s("BM_GraspMarginWarm");
@@ -475,7 +484,9 @@ void print_table(const CollectingReporter& rep) {
               us(trial_tick_s), trial_tick_s / raw_tuned_s);
   std::printf("%-58s %9.2f us %8.2f R\n", "  the same without writing files", us(nolog_tick_s), nolog_tick_s / raw_tuned_s);
   std::printf("%-58s %9.2f us %8.2f R\n", "tactile sensor alone (both fingertips, one tick)", us(tactile_s), tactile_s / raw_tuned_s);
-  std::printf("%-58s %9.2f us %8.2f R\n", "tactile + force sensors (one tick)", us(sensors_s), sensors_s / raw_tuned_s);
+  std::printf("%-58s %9.2f us %8.2f R\n", "force sensors alone (both fingertips, one tick)", us(force_s), force_s / raw_tuned_s);
+  std::printf("%-58s %9.2f us %8.2f R   <- target <= 0.25\n", "tactile + force sensors (one tick)", us(sensors_s),
+              sensors_s / raw_tuned_s);
   std::printf("%-58s %9.2f us %8.2f R\n", "  + writing their 2 tactile.csv rows (280 numbers)", us(sensors_log_s - sensors_s),
               (sensors_log_s - sensors_s) / raw_tuned_s);
   std::printf("%-58s %9.2f us %8.2f R\n", "one timeseries.csv row (75 numbers)", us(row_s), row_s / raw_tuned_s);
@@ -555,10 +566,11 @@ int main(int argc, char** argv) {
       benchmark::RegisterBenchmark(name.c_str(), BM_Trial, ticks, log != 0)->Unit(kMillisecond);
     }
   }
-  benchmark::RegisterBenchmark("BM_TactileSensor/tactile", BM_TactileSensor, false, false)->Unit(kMicrosecond);
-  benchmark::RegisterBenchmark("BM_TactileSensor/tactile+force", BM_TactileSensor, true, false)->Unit(kMicrosecond);
+  benchmark::RegisterBenchmark("BM_TactileSensor/tactile", BM_TactileSensor, 0, false)->Unit(kMicrosecond);
+  benchmark::RegisterBenchmark("BM_TactileSensor/tactile+force", BM_TactileSensor, 1, false)->Unit(kMicrosecond);
+  benchmark::RegisterBenchmark("BM_TactileSensor/force", BM_TactileSensor, 2, false)->Unit(kMicrosecond);
   // bounded iterations: every call appends 2.8 kB to tactile.csv
-  benchmark::RegisterBenchmark("BM_TactileSensor/tactile+force+log", BM_TactileSensor, true, true)
+  benchmark::RegisterBenchmark("BM_TactileSensor/tactile+force+log", BM_TactileSensor, 1, true)
       ->Iterations(5000)
       ->Unit(kMicrosecond);
   benchmark::RegisterBenchmark("BM_TimeseriesRow", BM_TimeseriesRow)->Iterations(20000)->Unit(kMicrosecond);
