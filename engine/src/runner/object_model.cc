@@ -3,6 +3,7 @@
 #include "core/errors.h"
 #include "core/rng.h"
 #include "objects/objects.h"
+#include "runner/polyline_index.h"
 
 #include <haptex/finger_kinematics.hpp>
 
@@ -261,25 +262,30 @@ struct Nearest {
   double distance_m = kInf;
   size_t index = 0;
 };
-Nearest nearest_on(const std::vector<Vec2>& poly, Vec2 p) {
+Nearest nearest_on(const PolylineIndex& index, Vec2 p) {
+  const std::vector<Vec2>& poly = index.points();
   Nearest best;
   const size_t n = poly.size();
   // The same samples win, with the same hypot distances, as when every sample's hypot is
   // compared: a sample whose squared distance exceeds the smallest squared distance by more than
   // their rounding (relative 1e-9, far above a few ulps) is farther for hypot too, so only the
   // samples within that band get a hypot (in index order: the first nearest wins, as before).
-  double q_min = kInf;
-  for (size_t i = 0; i < n; ++i) {
-    const Vec2 d_v = sub(poly[i], p);
-    q_min = std::min(q_min, d_v.x * d_v.x + d_v.y * d_v.y);
-  }
+  // The grid index finds the smallest squared distance and the band's samples exactly as a scan
+  // of all samples would (polyline_index.h).
+  const double q_min = index.min_squared_distance(p);
   const bool filter = q_min > 1e-200 && q_min < 1e200;  // no underflow or overflow in the squares
-  const double q_band = q_min * (1.0 + 1e-9);
-  for (size_t i = 0; i < n; ++i) {
-    const Vec2 d_v = sub(poly[i], p);
-    if (filter && d_v.x * d_v.x + d_v.y * d_v.y > q_band) continue;
-    const double d = norm(d_v);
-    if (d < best.distance_m) best = {d, i};
+  if (filter) {
+    thread_local std::vector<int> band;
+    index.within_squared_distance(p, q_min * (1.0 + 1e-9), band);
+    for (const int i : band) {
+      const double d = norm(sub(poly[static_cast<size_t>(i)], p));
+      if (d < best.distance_m) best = {d, static_cast<size_t>(i)};
+    }
+  } else {
+    for (size_t i = 0; i < n; ++i) {
+      const double d = norm(sub(poly[i], p));
+      if (d < best.distance_m) best = {d, i};
+    }
   }
   if (n < 2) return best;
   // refine on the two segments around the nearest sample
@@ -942,8 +948,9 @@ json ObjectModelBuilder::scores(const ObjectConfig& truth, const haptex_pose2& X
     return {{"error", std::string("no ground truth: ") + e.what()}};
   }
   const std::vector<TruthItem> items = truth_items(truth, tc);
-  std::vector<Vec2> coarse;  // the truth every ~0.5 mm, for the alignment search
-  for (size_t i = 0; i < tc.points_O.size(); i += 5) coarse.push_back(tc.points_O[i]);
+  std::vector<Vec2> coarse_points;  // the truth every ~0.5 mm, for the alignment search
+  for (size_t i = 0; i < tc.points_O.size(); i += 5) coarse_points.push_back(tc.points_O[i]);
+  const PolylineIndex coarse(coarse_points), truth_points(tc.points_O);
 
   // the builder's frame in the true object frame, from the final poses
   const haptex_pose2 T_final = compose(inverse(X_WO_true_now), m.X_WO_b);
@@ -955,7 +962,7 @@ json ObjectModelBuilder::scores(const ObjectConfig& truth, const haptex_pose2& X
                "estimates start at orientation 0, so the rotation counts from the true initial orientation"}};
 
   // best rigid alignment: ICP from every 10° of rotation about the true frame, keep the best
-  auto rms_of = [&](const haptex_pose2& T, const std::vector<Vec2>& target) {
+  auto rms_of = [&](const haptex_pose2& T, const PolylineIndex& target) {
     double sum = 0;
     for (const Vec2& p : m.contour_O) {
       const double d = nearest_on(target, apply(T, p)).distance_m;
@@ -963,12 +970,12 @@ json ObjectModelBuilder::scores(const ObjectConfig& truth, const haptex_pose2& X
     }
     return m.contour_O.empty() ? kInf : std::sqrt(sum / static_cast<double>(m.contour_O.size()));
   };
-  auto icp = [&](haptex_pose2 T, const std::vector<Vec2>& target, int iterations) {
+  auto icp = [&](haptex_pose2 T, const PolylineIndex& target, int iterations) {
     std::vector<Vec2> from(m.contour_O.size()), to(m.contour_O.size());
     for (int it = 0; it < iterations; ++it) {
       for (size_t i = 0; i < m.contour_O.size(); ++i) {
         from[i] = m.contour_O[i];
-        to[i] = target[nearest_on(target, apply(T, m.contour_O[i])).index];
+        to[i] = target.points()[nearest_on(target, apply(T, m.contour_O[i])).index];
       }
       T = kabsch(from, to);
     }
@@ -990,7 +997,7 @@ json ObjectModelBuilder::scores(const ObjectConfig& truth, const haptex_pose2& X
         T_best = T;
       }
     }
-    T_best = icp(T_best, tc.points_O, 10);
+    T_best = icp(T_best, truth_points, 10);
   }
   const haptex_pose2 D = compose(inverse(T_final), T_best);
   j["alignment"] = {{"rotation_deg", rad_to_deg(wrap_pi(D.theta_rad))},
@@ -1063,19 +1070,20 @@ json ObjectModelBuilder::scores(const ObjectConfig& truth, const haptex_pose2& X
     double sum = 0, worst = 0;
     std::vector<Vec2> model_T;
     for (const Vec2& p : m.contour_O) model_T.push_back(apply(T, p));
+    const PolylineIndex model_index(model_T);
     for (const Vec2& p : model_T) {
-      const double d = nearest_on(tc.points_O, p).distance_m;
+      const double d = nearest_on(truth_points, p).distance_m;
       sum += d * d;
       worst = std::max(worst, d);
     }
     double back = 0;
     if (!model_T.empty()) {
-      for (const Vec2& q : coarse) {
+      for (const Vec2& q : coarse_points) {
         const double a = std::atan2(q.y - T.y_m, q.x - T.x_m) - T.theta_rad;  // polar angle in O_est
         bool covered = false;
         for (const double ca : m.contour_angle)
           if (std::abs(wrap_pi(ca - a)) <= deg_to_rad(m.o.contour_bin_deg)) { covered = true; break; }
-        if (covered) back = std::max(back, nearest_on(model_T, q).distance_m);
+        if (covered) back = std::max(back, nearest_on(model_index, q).distance_m);
       }
     }
     e["shape"] = {{"rms_m", model_T.empty() ? json(nullptr) : json(std::sqrt(sum / static_cast<double>(model_T.size())))},
@@ -1089,7 +1097,7 @@ json ObjectModelBuilder::scores(const ObjectConfig& truth, const haptex_pose2& X
       for (int i = 0; i < r.num_curvature; ++i) {
         const haptex_curvature_sample& c = r.curvature[i];
         if (!std::isfinite(c.curvature_1_m)) continue;
-        const Nearest q = nearest_on(tc.points_O, apply(T, to_vec(c.p_O)));
+        const Nearest q = nearest_on(truth_points, apply(T, to_vec(c.p_O)));
         const double raw = tc.curvature_1_m[q.index];
         const double smooth = smoothed_truth(tc, q.index, 2e-3);
         s_raw += (c.curvature_1_m - raw) * (c.curvature_1_m - raw);
