@@ -143,6 +143,31 @@ TEST_F(BrowserTest, ExplorationRunReport) {
   screenshot(run + "/report.html", kShots + "/exploration_report.png");
 }
 
+// The ridge run's stick-slip, as Fig. 4 marks it on the force trace: every detected event and
+// every true slip onset of events.jsonl is drawn on the tangential-force plot (the self-test
+// counts them against the data), and the events table explains the true ones.
+TEST_F(BrowserTest, StickSlipIsMarkedOnTheTangentialForcePlot) {
+  const std::string run = dir_ + "/run";
+  const test::CommandResult r = run_command(quote(kHaptex) + " run " + quote(kSource + "/experiments/paper/ball_ridge.yaml") +
+                                            " --set duration_s=7 --out " + quote(run));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  size_t detected = 0, onsets = 0;
+  std::istringstream events(read_file(run + "/events.jsonl"));
+  for (std::string line; std::getline(events, line);) {
+    const std::string kind = nlohmann::json::parse(line).value("event", "");
+    detected += kind == "stick_slip" ? 1 : 0;
+    onsets += kind == "slip_onset_true" ? 1 : 0;
+  }
+  ASSERT_GT(detected, 0u) << "the flat pad sticks and slips on the ball at about 6.2-6.8 s";
+  ASSERT_GT(onsets, detected);
+  const Page page = load(run + "/report.html", "#selftest");
+  expect_clean_pass(page, "ridge report.html");
+  EXPECT_EQ(count(page.dom, "class=\"mark-detected\""), detected);
+  EXPECT_EQ(count(page.dom, "class=\"mark-true\""), onsets);
+  EXPECT_NE(page.dom.find("broke loose (world friction state, ground truth)"), std::string::npos);
+  screenshot(run + "/report.html", kShots + "/ridge_report.png");
+}
+
 TEST_F(BrowserTest, TactileRunReportAndRebuild) {
   const std::string run = dir_ + "/run";
   test::CommandResult r = run_command(quote(kHaptex) + " run " + quote(kSource + "/experiments/hold_ball_tactile.yaml") +

@@ -140,6 +140,15 @@ function linePlot(spec) {
     inner.append(s("line", { x1: X(vl.x), x2: X(vl.x), y1: m.t, y2: m.t + ph, stroke: vl.colour || "#777", "stroke-width": 1, "stroke-dasharray": vl.dash || "3 3", opacity: 0.8 }));
     if (vl.label) inner.append(s("text", { x: X(vl.x) + 3, y: m.t + 12 + (vl.row || 0) * 11, "font-size": 9.5, fill: vl.colour || "#555", text: vl.label }));
   }
+  // marks along the time axis at the bottom of the plot: "true" a thin tick, "detected" a triangle
+  for (const mk of spec.marks || []) {
+    if (!finite(mk.t) || mk.t < x0 || mk.t > x1) continue;
+    const x = X(mk.t), yb = m.t + ph;
+    if (mk.kind === "detected")
+      inner.append(s("path", { d: "M" + x.toFixed(1) + " " + (yb - 9) + "l-4 -8h8z", fill: mk.colour || "#333", class: "mark-detected" }));
+    else
+      inner.append(s("line", { x1: x.toFixed(1), x2: x.toFixed(1), y1: yb, y2: yb - 7, stroke: mk.colour || "#333", "stroke-width": 1, class: "mark-true" }));
+  }
   const lines = s("g", { fill: "none", "stroke-linejoin": "round", "stroke-linecap": "round" });
   for (const se of spec.series) {
     lines.append(s("path", { d: pathThrough(se.t, se.y, X, Y), stroke: se.colour, "stroke-width": se.width || 1.5,

@@ -325,10 +325,16 @@ function plots() {
       return { name: se.name, t: se.t, y: se.y, colour: c, dash: se.style === "dashed" ? "6 3" : null,
         width: se.style === "light" ? 1 : 1.6, opacity: se.style === "light" ? 0.45 : null };
     });
-    const plot = linePlot({ title: p.title, xlabel: "time [s]", ylabel: p.ylabel, series, bands, hlines: p.hlines, xrange: DATA.time_range_s,
+    const marks = (p.marks || []).map((mk) => ({ t: mk.t, kind: mk.kind, colour: FINGER[mk.finger] ? FINGER[mk.finger].ink : "#333" }));
+    const plot = linePlot({ title: p.title, xlabel: "time [s]", ylabel: p.ylabel, series, bands, hlines: p.hlines, marks, xrange: DATA.time_range_s,
       onpick: (t) => { if (seekAnimation) seekAnimation(t); } });
     cursorHooks.push(plot.setCursor);
-    host.append(h("div", { class: "plot", id: "plot-" + p.id, "data-plot": p.id }, plot.svg));
+    const box = h("div", { class: "plot", id: "plot-" + p.id, "data-plot": p.id }, plot.svg);
+    if (marks.length) {
+      const n = (k) => marks.filter((mk) => mk.kind === k).length;
+      box.append(h("div", { class: "legend-row" }, h("span", { text: "stick-slip: ▼ detected from the force (" + n("detected") + ") · | true slip onset of the world's friction model (" + n("true") + "); colour: the finger" })));
+    }
+    host.append(box);
   }
   if (PHASES.length) host.after(h("div", { class: "legend-row" }, ["phase1", "phase2", "phase3"].map((k) =>
     h("span", {}, h("span", { class: "swatch", style: "background:" + PHASE_FILL[k] + ";border:1px solid " + PHASE_INK[k] }), phaseLabel(k)))));
@@ -498,6 +504,10 @@ function events() {
   const detail = (e) => {
     if (e.event === "phase_transition") return (e.from || "") + " → " + (e.to || "") + (e.reason ? ": " + e.reason : "") + (e.bypass ? " (bypass)" : "") +
       (finite(e.hold_margin_deg) ? " · hold margin " + fmt(e.hold_margin_deg, 3) + "°" : "") + (finite(e.next_grasp_margin_deg) ? " · next " + fmt(e.next_grasp_margin_deg, 3) + "°" : "");
+    if (e.event === "slip_onset_true")
+      return e.finger + " pad broke loose (world friction state, ground truth)" +
+        (finite(e.stick_before_s) ? " · after a stick of " + fmt(e.stick_before_s * 1e3, 3) + " ms" : " · from rest") +
+        (e.stick_slip ? " · stick-slip" : "") + (finite(e.feature_distance_m) ? " · " + fmt(e.feature_distance_m * 1e3, 3) + " mm from a feature" : "");
     if (e.event === "stick_slip")
       return e.finger + " finger · force drop " + fmt(Math.abs(e.drop_N), 3) + " N" +
         (finite(e.frequency_Hz) ? " · " + fmt(e.frequency_Hz, 3) + " Hz" : "") + (finite(e.normal_N) ? " · normal " + fmt(e.normal_N, 3) + " N" : "");
@@ -532,6 +542,9 @@ if (selftestRequested()) {
   const plotsDrawn = [...document.querySelectorAll("#plots .plot")];
   const drawnSeries = plotsDrawn.filter((p) => [...p.querySelectorAll("path.series")].some((x) => (x.getAttribute("d") || "").split("L").length > 2)).length;
   checks.push({ name: "plots " + plotsDrawn.length + " with lines " + drawnSeries + " (expected " + DATA.plots.length + ")", ok: plotsDrawn.length === DATA.plots.length && drawnSeries === DATA.plots.length });
+  const marksListed = DATA.plots.reduce((a, p) => a + (p.marks ? p.marks.length : 0), 0);
+  const marksDrawn = document.querySelectorAll("#plots .mark-detected, #plots .mark-true").length;
+  checks.push({ name: "stick-slip marks " + marksDrawn + " (listed " + marksListed + ")", ok: marksDrawn === marksListed });
   const slider = byId("anim-slider");
   const fingerD = () => [...document.querySelectorAll("#anim-dynamic path.finger")].map((p) => p.getAttribute("d")).join("|");
   const objectD = () => { const o = document.querySelector("#anim-dynamic path.object"); return o ? o.getAttribute("d") : ""; };

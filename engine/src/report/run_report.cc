@@ -588,6 +588,21 @@ json plots_json(const Inputs& in, size_t buckets) {
       const std::string c = std::string(kFingerNames[f]) + "_tip_tangential_force_N";
       if (ts.has(c)) p["series"].push_back(series_json(std::string(kFingerNames[f]) + " tip", t, ts.at(c), buckets, f));
     }
+    // stick-slip along the force trace: the detector's events and, beside them, the true slip
+    // onsets of the world's friction model (events.jsonl stick_slip / slip_onset_true)
+    json marks = json::array();
+    for (const json& e : in.events) {
+      const std::string kind = string_or(e, "event");
+      if (kind != "stick_slip" && kind != "slip_onset_true") continue;
+      int finger = -1;
+      if (e.contains("finger") && e["finger"].is_number_integer()) finger = e["finger"].get<int>();
+      if (e.contains("finger") && e["finger"].is_string()) finger = e["finger"].get<std::string>() == "left" ? 0 : 1;
+      const double t_s = kind == "stick_slip" ? number_or(e, "slip_time_s", number_or(e, "t_s", kNaN)) : number_or(e, "t_s", kNaN);
+      if (finger < 0 || !std::isfinite(t_s)) continue;
+      marks.push_back({{"t", num(t_s, 7)}, {"finger", finger}, {"kind", kind == "stick_slip" ? "detected" : "true"}});
+      if (marks.size() >= 4000) break;
+    }
+    if (!marks.empty()) p["marks"] = std::move(marks);
     add(std::move(p));
   }
   if (ts.has("object_theta_rad")) {
@@ -909,7 +924,9 @@ json events_json(const Inputs& in) {
     for (const char* k : {"from", "to", "reason", "finger", "status", "detail", "end_event"})
       if (e.contains(k) && e[k].is_string() && !e[k].get<std::string>().empty()) j[k] = e[k];
     if (e.contains("bypass") && e["bypass"].is_boolean()) j["bypass"] = e["bypass"];
-    for (const char* k : {"hold_margin_deg", "next_grasp_margin_deg", "drop_N", "frequency_Hz", "normal_N"})
+    if (e.contains("stick_slip") && e["stick_slip"].is_boolean()) j["stick_slip"] = e["stick_slip"];
+    for (const char* k : {"hold_margin_deg", "next_grasp_margin_deg", "drop_N", "frequency_Hz", "normal_N",
+                          "stick_before_s", "feature_distance_m"})
       if (e.contains(k) && e[k].is_number()) j[k] = num(e[k].get<double>(), 4);
     // stick_slip lines name the finger by index (0 left, 1 right)
     if (kind == "stick_slip" && e.contains("finger") && e["finger"].is_number_integer())
