@@ -266,5 +266,49 @@ TEST(StickSlipFriction, KineticAboveStaticCountsAsStatic) {
   EXPECT_TRUE(w.friction_pairs().empty());
 }
 
+// World::fingertip_friction_pair (the runner's per-tick ground truth of stick-slip) is the pad's
+// entry of friction_pairs(), found without allocating; nothing when the pad does not touch or when
+// its pair has mu_s = mu_k.
+TEST(StickSlipFriction, FingertipPairIsThePadsEntryOfTheFrictionPairs) {
+  for (const double mu_k : {0.8, 1.0}) {
+    SCOPED_TRACE("object mu_k = " + std::to_string(mu_k));
+    SceneConfig s;  // the default grasp scene: both pads on the ball
+    s.object.friction_static = 1.0;
+    s.object.friction_kinetic = mu_k;
+    World w(s);
+    for (int k = 0; k < 200; ++k) ASSERT_TRUE(w.step(test::squeeze_commands(w.view(), 0.3, 2e-4)).ok);
+    const std::vector<World::FrictionPair> all = w.friction_pairs();
+    for (int f = 0; f < 2; ++f) {
+      World::FrictionPair got;
+      const bool found = w.fingertip_friction_pair(f, got);
+      const World::FrictionPair* expected = nullptr;
+      for (const World::FrictionPair& p : all) {
+        const auto pad = [f](const haptex_body_ref& r) {
+          return r.kind == HAPTEX_BODY_FINGER_LINK && r.finger == f && r.link == HAPTEX_JOINTS_PER_FINGER - 1;
+        };
+        if ((pad(p.a) && p.b.kind == HAPTEX_BODY_OBJECT) || (pad(p.b) && p.a.kind == HAPTEX_BODY_OBJECT)) expected = &p;
+      }
+      if (mu_k == 1.0) {
+        EXPECT_FALSE(found) << "mu_s = mu_k: the pair cannot stick and slip, the model does not track it";
+        continue;
+      }
+      ASSERT_NE(expected, nullptr) << "finger " << f << " holds the ball";
+      ASSERT_TRUE(found);
+      EXPECT_EQ(got.slipping, expected->slipping);
+      EXPECT_EQ(got.mu, expected->mu);
+      EXPECT_EQ(got.transitions, expected->transitions);
+      EXPECT_EQ(got.tangential_speed_m_s, expected->tangential_speed_m_s);
+      EXPECT_FALSE(got.slipping) << "a held ball sticks";
+    }
+  }
+  // pads that touch nothing, while the object's pair with the palm is tracked
+  World away(block_on_palm(0.0, -9.81));  // fingers away, mu_k 0.8
+  for (int k = 0; k < 50; ++k) ASSERT_TRUE(away.step(test::zero_commands()).ok);
+  EXPECT_NE(palm_pair(away), nullptr) << "the resting object's pair with the palm is tracked";
+  World::FrictionPair none;
+  EXPECT_FALSE(away.fingertip_friction_pair(0, none));
+  EXPECT_FALSE(away.fingertip_friction_pair(1, none));
+}
+
 }  // namespace
 }  // namespace haptex
