@@ -59,7 +59,6 @@ bool SlipTruth::update(double time_s, int finger, bool tracked, bool slipping, l
   }
   // a slip ended in a stick (if the stick is a bounce, the next stick restarts this clock)
   if (f.watched && was_slipping && !slipping) f.stuck_since_s = time_s;
-  if (!f.watched && !slipping) f.stuck_since_s = std::numeric_limits<double>::quiet_NaN();
   f.watched = true;
   f.slipping = slipping;
   f.transitions = transitions;

@@ -126,7 +126,8 @@ StickSlipReady StickSlipMonitor::update(double time_s, int finger, double tangen
   const bool continues_train = std::isfinite(f.last_reported_time_s) && e.time_s - f.last_reported_time_s <= c_.train_gap_s;
   const bool completes_train = f.held && e.time_s - f.held_event.time_s <= c_.train_gap_s;
   if (c_.train_gap_s > 0.0 && !continues_train && !completes_train) {
-    if (f.held) ++f.isolated;  // (cannot happen: an expired hold is counted above)
+    // (a hold held here is still within the gap: an expired one was counted above, since
+    // time_s >= e.time_s)
     f.held = true;
     f.held_event = e;
     return ready;

@@ -32,7 +32,6 @@
 #include <nlohmann/json.hpp>
 
 #include <array>
-#include <optional>
 #include <vector>
 
 namespace haptex {
@@ -72,14 +71,11 @@ struct StickSlipEvent {
 };
 
 // The events one update() made due: none, one, or two (the held first drop of a train and the
-// drop that made it one). Iterable; has_value() and * / -> give the first, as with std::optional.
+// drop that made it one), in time order; iterable.
 struct StickSlipReady {
   int count = 0;
   std::array<StickSlipEvent, 2> events{};
-  bool has_value() const { return count > 0; }
-  explicit operator bool() const { return count > 0; }
-  const StickSlipEvent& operator*() const { return events[0]; }
-  const StickSlipEvent* operator->() const { return &events[0]; }
+  bool empty() const { return count == 0; }
   const StickSlipEvent* begin() const { return events.data(); }
   const StickSlipEvent* end() const { return events.data() + count; }
 };

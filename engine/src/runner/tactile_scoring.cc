@@ -76,34 +76,17 @@ PadContactTruth true_pad_contact(const ObjectDistanceField& field, const haptex_
     return out;
   }
 
-  // no overlap: every ray, for the closest point
-  w_sum = 0.0;
-  wu_sum = 0.0;
-  deepest = -tac::kInf;
-  first_in = last_in = -1;
+  // no overlap (no ray starts inside the object, as the pass above proved): every ray, for the
+  // closest point
   std::vector<double> gaps(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) {
     const double g = rays.gap_m(sdf, i, 0, max_gap_m);
     gaps[static_cast<size_t>(i)] = g;
     if (!std::isfinite(g)) continue;
     if (best < 0 || g < gaps[static_cast<size_t>(best)]) best = i;
-    if (g < 0.0) {
-      w_sum += -g;
-      wu_sum += -g * grid_u[static_cast<size_t>(i)];
-      deepest = std::max(deepest, -g);
-      if (first_in < 0) first_in = i;
-      last_in = i;
-    }
   }
   if (best < 0) return out;
   out.in_contact = true;
-  if (w_sum > 0.0) {
-    out.penetrating = true;
-    out.u_m = wu_sum / w_sum;
-    out.max_penetration_m = deepest;
-    out.overlap_length_m = grid_u[static_cast<size_t>(last_in)] - grid_u[static_cast<size_t>(first_in)];
-    return out;
-  }
   // no overlap: the closest point, refined by a parabola through the smallest gap's neighbours
   double u = grid_u[static_cast<size_t>(best)];
   if (best > 0 && best < n - 1 && std::isfinite(gaps[static_cast<size_t>(best - 1)]) &&

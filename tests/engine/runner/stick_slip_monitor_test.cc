@@ -57,7 +57,7 @@ TEST(StickSlipMonitor, OneEventPerSlipWithTheOraclesDropFrequencyAndInterval) {
       // the left finger slides with stick-slip (friction pointing along −t: the sign is ignored)
       for (const StickSlipEvent& e : monitor.update(t, 0, -(sawtooth_N(o, t) + noise(rng)), o.N + noise(rng)))
         if (e.time_s >= warmup) events.push_back(e);
-      EXPECT_FALSE(monitor.update(t, 1, 0.1 + noise(rng), 0.3 + noise(rng)).has_value());  // right: steady
+      EXPECT_TRUE(monitor.update(t, 1, 0.1 + noise(rng), 0.3 + noise(rng)).empty());  // right: steady
     }
     const double expected = (duration - warmup) / o.period();
     EXPECT_GE(static_cast<double>(events.size()), expected - 1.5);
@@ -95,13 +95,13 @@ TEST(StickSlipMonitor, SilentOnNoiseDriftAndContactChanges) {
   for (long i = 0; i < 30000; ++i) {  // 30 s
     const double t = static_cast<double>(i) * kDt;
     // left: steady sliding with noise and a slow (0.5 Hz) swing of the friction force
-    events += monitor.update(t, 0, 0.25 + 0.08 * std::sin(kPi * t) + noise(rng), 0.3 + noise(rng)).has_value();
+    events += monitor.update(t, 0, 0.25 + 0.08 * std::sin(kPi * t) + noise(rng), 0.3 + noise(rng)).count;
     // right: touches for 0.3 s every 0.5 s (loading to 0.25 N tangential within 20 ms), so its
     // tangential force falls to zero whenever the contact is lost
     const double phase = std::fmod(t, 0.5);
     const bool touching = phase < 0.3;
     const double load = touching ? std::min(1.0, phase / 0.02) : 0.0;
-    events += monitor.update(t, 1, load * 0.25 + (touching ? noise(rng) : 0.0), load * 0.3).has_value();
+    events += monitor.update(t, 1, load * 0.25 + (touching ? noise(rng) : 0.0), load * 0.3).count;
   }
   EXPECT_EQ(events, 0);
 }
@@ -118,7 +118,7 @@ TEST(StickSlipMonitor, ADropThatDoesNotRecoverIsReportedAfterTheTimeout) {
   for (long i = 0; i < 1000; ++i) {
     const double t = static_cast<double>(i) * kDt;
     const double ft = t < 0.5 ? 0.3 : 0.1;  // a step down of 0.2 N at 0.5 s
-    if (auto e = monitor.update(t, 0, ft, 0.3)) events.push_back(*e);
+    for (const StickSlipEvent& e : monitor.update(t, 0, ft, 0.3)) events.push_back(e);
   }
   ASSERT_EQ(events.size(), 1u);
   EXPECT_NEAR(events[0].time_s, 0.5, 0.01);
