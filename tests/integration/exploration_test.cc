@@ -145,6 +145,21 @@ TEST(Exploration, RidgeIsCrossedByHoppingThenTheWorkspaceEndsTheRun) {
   EXPECT_EQ(onsets, onset_lines);
   EXPECT_EQ(stick_slip, stick_slip_lines);
   EXPECT_GT(truth["left"]["stick_slip_onsets"].get<long>(), 5) << truth.dump(1);
+  // What the hand learned (SCIENCE §2, issue "estimation"): the object model's frame still agrees
+  // with the truth at the end, so the final model has the ridge where it is (within 2 mm, its
+  // top centre, mapped with the final poses), with a height and a width; measured 1.0° and
+  // 1.16 mm, height 2.95 mm (true 3), width 1.0 mm (true 4: the hopping pad touches the near
+  // corner only). Before the builder recognised sliding holders: 29° and no ridge matched.
+  const nlohmann::json& om = s["object_model"];
+  EXPECT_LT(std::abs(om["frame_error"]["builder"]["rotation_deg"].get<double>()), 3.0) << om["frame_error"].dump();
+  EXPECT_LT(om["frame_error"]["builder"]["position_m"].get<double>(), 0.5e-3);
+  const nlohmann::json& matched = om["as_estimated"]["features"]["matched"];
+  ASSERT_EQ(matched.size(), 1u) << om["as_estimated"]["features"].dump(1);
+  EXPECT_EQ(matched[0]["detected_type"], "ridge");
+  EXPECT_LT(matched[0]["localisation_error_m"].get<double>(), 2e-3);
+  EXPECT_LT(std::abs(matched[0]["height_error_m"].get<double>()), 1e-3);
+  EXPECT_TRUE(std::isfinite(matched[0]["width_error_m"].get<double>()));
+  EXPECT_LE(om["as_estimated"]["features"]["detected"].get<int>(), 2);
 }
 
 // The radius estimate's spread over seeds against the SCIENCE.md §2.4 limit the estimator

@@ -596,7 +596,7 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
 
   std::vector<std::string> columns = {
       "time_s", "tick", "phase", "ramp_weight", "object_x_m", "object_y_m", "object_theta_rad",
-      "est_x_m", "est_y_m", "est_theta_rad", "hold_margin_deg", "next_margin_deg",
+      "est_x_m", "est_y_m", "est_theta_rad", "model_x_m", "model_y_m", "model_theta_rad", "hold_margin_deg", "next_margin_deg",
       "bypass_margin_deg", "palm_normal_force_N"};
   for (const char* f : kFingerNames) {
     for (int j = 0; j < HAPTEX_JOINTS_PER_FINGER; ++j) {
@@ -1044,7 +1044,7 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
       object_model.record_truth_for_scoring(view.time_s, view.X_WO);  // scoring only
       const std::string model_error = object_model.add_tick(
           make_tick_sample(view, task, after.tip_touch, after.p_WC_tip, after.n_out_W_tip, after.f_tip_on_object_W,
-                           after.palm_touch, after.p_WC_palm, tactile[0], tactile[1]));
+                           after.palm_touch, after.p_WC_palm, after.f_palm_on_object_W, tactile[0], tactile[1]));
       if (!model_error.empty()) {
         status = "failed";
         reason = model_error;
@@ -1120,6 +1120,10 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
       row[k++] = x.c_.x;
       row[k++] = x.c_.y;
       row[k++] = x.theta_est_;
+      const haptex_pose2 X_WO_model = object_model.frame_W();  // θ accumulated, not wrapped
+      row[k++] = X_WO_model.x_m;
+      row[k++] = X_WO_model.y_m;
+      row[k++] = X_WO_model.theta_rad;
       row[k++] = rad_to_deg(m.hold_margin_rad);
       row[k++] = rad_to_deg(m.next_grasp_margin_rad);
       row[k++] = rad_to_deg(m.bypass_grasp_margin_rad);

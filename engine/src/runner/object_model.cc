@@ -138,7 +138,7 @@ TickSample make_tick_sample(const haptex_world_view& view, const haptex_task& ta
                             const std::array<Vec2, 2>& p_WC_W,
                             const std::array<Vec2, 2>& n_out_W,
                             const std::array<Vec2, 2>& f_tip_on_object_W,
-                            bool palm_touching, Vec2 p_WC_palm_W,
+                            bool palm_touching, Vec2 p_WC_palm_W, Vec2 f_palm_on_object_W,
                             const haptex_tactile_frame* tactile_left,
                             const haptex_tactile_frame* tactile_right) {
   TickSample t;
@@ -151,7 +151,11 @@ TickSample make_tick_sample(const haptex_world_view& view, const haptex_task& ta
   t.X_WO_est = task.object.X_WO;  // the estimate, never view.X_WO
   t.estimate_valid = task.object.valid != 0;
   t.palm_touching = palm_touching;
-  if (palm_touching) t.p_WC_palm_W = p_WC_palm_W;
+  if (palm_touching) {
+    t.p_WC_palm_W = p_WC_palm_W;
+    t.palm_normal_N = f_palm_on_object_W.y;  // the palm faces +y
+    t.palm_tangential_N = f_palm_on_object_W.x;
+  }
   const haptex_tactile_frame* tactile[2] = {tactile_left, tactile_right};
   for (int f = 0; f < 2; ++f) {
     TickFinger& tf = t.fingers[static_cast<size_t>(f)];
@@ -230,8 +234,20 @@ constexpr uint64_t kEstimatorStream = 3;       // controller 1, planner 2, senso
 // A still segment ends when the object turned this much while held: its samples must share one
 // pose for the segment's fits to be free of the pose estimate.
 constexpr double kSegmentTurn_rad = 0.5 * kPi / 180.0;
-// A holding pad using this much of the friction cone (|f_t| / μ f_n) is taken to slide.
-constexpr double kSlipFrictionUse = 0.9;
+// A holding contact using this much of the friction cone (|f_t| / μ f_n) is taken to slide, and
+// for kSlipMemory_s after it: a contact in stick-slip alternates sliding and sticking ticks, and
+// its rolling reads wrong in both (measured on the ridge run: +0.3° per sticking tick while the
+// palm and the truth agree on −0.05°).
+constexpr double kSlipFrictionUse = 0.95;
+constexpr double kSlipMemory_s = 0.02;
+// A contact whose friction use exceeds the kinetic cone by this factor is sticking: sliding
+// friction cannot exceed μk f_n, so only static friction explains it (ridge run: the palm holds
+// at 0.97 of its cone against μk = 0.8 while rolling exactly with the truth).
+constexpr double kStaticFrictionUse = 1.05;
+// A contact closer than this to a found feature's extent is "on the feature". A compromise: a
+// 25 mm round pad can rest on a 3 mm ridge's corner farther out (up to about sqrt(2·25·3) ≈ 12 mm),
+// but every false feature also blinds the builder to contacts within this distance of it.
+constexpr double kFeatureClearance_m = 3e-3;
 
 const char* kind_name(int kind) {
   switch (kind) {
@@ -611,6 +627,7 @@ struct ObjectModelBuilder::Impl {
     double on_tip_m = 0.0;
   };
   std::array<Rolling, 3> rolling{};                  // left, right, palm
+  std::array<double, 3> last_slip_s{-kInf, -kInf, -kInf};  // when each last used its cone
   std::array<double, 3> kappa_hat{kNaN, kNaN, kNaN};  // κ̂_o near each contact (per phase)
   uint64_t kappa_phase = ~0ull;
 
@@ -629,6 +646,18 @@ struct ObjectModelBuilder::Impl {
     return have_output && r.usable && r.curvature_1_m > 0 && r.curvature_sigma_1_m < 0.2 * r.curvature_1_m;
   }
   double radius_hat() const { return round_estimate() ? 1.0 / out->curvature_1_m : initial_radius_m; }
+  // A contact (W) on or beside a feature the estimate has found: there the object is not the
+  // circle the rolling and centre formulas assume (the ridge run: the ball pivoting on its ridge
+  // on the palm, 17° per phase 3 read wrong; a holder on the ridge's flank, the centre 3–5 mm off).
+  bool near_feature(Vec2 p_W) const {
+    if (!have_output || !finite(p_W)) return false;
+    const Vec2 p_O = apply_inverse(X_WO_b, p_W);
+    for (int i = 0; i < out->num_features; ++i) {
+      const haptex_feature& f = out->features[i];
+      if (norm(sub(p_O, to_vec(f.p_O))) <= 0.5 * f.width_m + kFeatureClearance_m) return true;
+    }
+    return false;
+  }
   // κ̂_o near a point of O: the circle when it is one, else the local estimates within 3 mm
   // (weighted median), else the initial model
   double kappa_near(Vec2 p_O) const {
@@ -653,10 +682,27 @@ struct ObjectModelBuilder::Impl {
     }
     return 1.0 / initial_radius_m;
   }
+  // The friction a sliding contact shows: the builder's own μ̂_k once usable, else the planner's
+  // μ. With the planner's μ = 1 against a true μk = 0.8, a sliding holder never reached 0.9 of
+  // the assumed cone and its sliding was read as rolling (the ridge run: 29° of frame drift, all
+  // in phase 2 while the flat holder slid and the palm rolled).
+  double slip_mu() const {
+    return have_output && out->friction_usable && out->mu_k > 0 ? out->mu_k : friction_mu;
+  }
+  // A contact with normal force f_n and tangential f_t slides now or slid within kSlipMemory_s.
+  // Called once per contact and tick.
+  // Unknown forces (NaN) are no evidence of sliding; a use above kStaticFrictionUse is sticking.
+  bool slipping(int c, double time_s, double f_t, double f_n) {
+    const double use = std::abs(f_t) / (slip_mu() * f_n);
+    if (use >= kSlipFrictionUse && use <= kStaticFrictionUse) last_slip_s[static_cast<size_t>(c)] = time_s;
+    return time_s - last_slip_s[static_cast<size_t>(c)] <= kSlipMemory_s;
+  }
   // Δθ_O of this tick from the holding contacts that rolled since the last tick, the best kind
-  // present: flat pads, else the palm (it may slide under a pushing finger), else round pads,
-  // else the runner's increment.
-  double rolling_rotation(const TickSample& t, double runner_increment) {
+  // present that neither slips nor touches a found feature: flat pads, else the palm, else the
+  // runner's increment, else round pads. A round pad's rolling comes after the runner's estimate
+  // (which averages both fingers): alone it read −9° over the first 60 ms of a ridge-run phase 1
+  // in which the ball turned −1.7°.
+  double rolling_rotation(const TickSample& t, double runner_increment, bool runner_valid) {
     if (t.phase_index != kappa_phase) {  // κ̂ near each contact, once per phase
       kappa_phase = t.phase_index;
       for (int f = 0; f < 2; ++f) {
@@ -675,8 +721,8 @@ struct ObjectModelBuilder::Impl {
       if (c < 2) {
         const TickFinger& tf = t.fingers[static_cast<size_t>(c)];
         // a holding pad at the edge of its friction cone may be sliding: its rolling says nothing
-        const bool sliding = std::abs(tf.tangential_N) >= kSlipFrictionUse * friction_mu * tf.normal_N;
-        touching = tf.touching && tf.is_holding && finite(tf.p_WC_W) && !sliding;
+        touching = tf.touching && tf.is_holding && finite(tf.p_WC_W) &&
+                   !slipping(c, t.time_s, tf.tangential_N, tf.normal_N) && !near_feature(tf.p_WC_W);
         if (touching) {
           round = tf.tip_shape == HAPTEX_TIP_ROUND && tf.tip_radius_m > 0;
           theta = tf.X_WT.theta_rad;
@@ -684,7 +730,8 @@ struct ObjectModelBuilder::Impl {
           kf = round ? 1.0 / tf.tip_radius_m : 0.0;
         }
       } else {  // the palm while it holds: a fixed flat pad facing +y, whose y axis is −x
-        touching = t.palm_holds && t.palm_touching && finite(t.p_WC_palm_W);
+        touching = t.palm_holds && t.palm_touching && finite(t.p_WC_palm_W) &&
+                   !slipping(c, t.time_s, t.palm_tangential_N, t.palm_normal_N) && !near_feature(t.p_WC_palm_W);
         theta = 0.5 * kPi;
         u = -t.p_WC_palm_W.x;
       }
@@ -701,27 +748,42 @@ struct ObjectModelBuilder::Impl {
     }
     if (flat_n > 0) return flat_sum / flat_n;
     if (palm_n > 0) return palm_sum;
+    if (runner_valid) return runner_increment;
     if (round_n > 0) return round_sum / round_n;
-    return runner_increment;
+    return 0.0;
   }
   // The centre while the palm holds: from the palm and the holding fingers only (the runner's
-  // estimate also averages in the moving finger's contact), with the circle of radius R̂.
+  // estimate also averages in the moving finger's contact), with the circle of radius R̂, leaving
+  // out contacts on a found feature (unless that leaves none). Once the estimate says the object
+  // is round, the palm alone when it can: its normal is known exactly, while a holding pad's
+  // sensed normal scatters (a round pad's by 2–3°, 1 mm of centre).
   bool held_centre(const TickSample& t, Vec2& c_W) const {
     const double R = radius_hat();
-    Vec2 sum{};
-    int n = 0;
-    if (t.palm_touching && finite(t.p_WC_palm_W)) {
-      sum = add(sum, add(t.p_WC_palm_W, Vec2{0.0, R}));
-      ++n;
+    const bool palm = t.palm_touching && finite(t.p_WC_palm_W);
+    const Vec2 c_palm = add(t.p_WC_palm_W, Vec2{0.0, R});
+    if (palm && round_estimate() && !near_feature(t.p_WC_palm_W)) {
+      c_W = c_palm;
+      return true;
     }
-    for (const TickFinger& tf : t.fingers)
-      if (tf.touching && tf.is_holding && finite(tf.p_WC_W) && finite(tf.n_out_W)) {
-        sum = add(sum, sub(tf.p_WC_W, scale(tf.n_out_W, R)));
+    for (const bool skip_features : {true, false}) {
+      Vec2 sum{};
+      int n = 0;
+      if (palm && !(skip_features && near_feature(t.p_WC_palm_W))) {
+        sum = add(sum, c_palm);
         ++n;
       }
-    if (n == 0) return false;
-    c_W = scale(sum, 1.0 / n);
-    return true;
+      for (const TickFinger& tf : t.fingers)
+        if (tf.touching && tf.is_holding && finite(tf.p_WC_W) && finite(tf.n_out_W) &&
+            !(skip_features && near_feature(tf.p_WC_W))) {
+          sum = add(sum, sub(tf.p_WC_W, scale(tf.n_out_W, R)));
+          ++n;
+        }
+      if (n > 0) {
+        c_W = scale(sum, 1.0 / n);
+        return true;
+      }
+    }
+    return false;
   }
 
   // ---- planner model
@@ -833,7 +895,7 @@ std::string ObjectModelBuilder::add_tick(const TickSample& t) {
     m.have_pose = true;
   } else if (m.have_pose) {
     const double runner = m.last_est_valid && t.estimate_valid ? wrap_pi(t.X_WO_est.theta_rad - m.last_est.theta_rad) : 0.0;
-    const double turn = m.rolling_rotation(t, runner);
+    const double turn = m.rolling_rotation(t, runner, m.last_est_valid && t.estimate_valid);
     m.X_WO_b.theta_rad += turn;
     m.segment_turn_rad += turn;
     Vec2 c{m.X_WO_b.x_m, m.X_WO_b.y_m};

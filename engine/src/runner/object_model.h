@@ -13,15 +13,20 @@
 //    the pad (for the palm, a fixed flat pad, u = −x) and κ̂_o the running curvature estimate near
 //    the contact (the initial model's until there is one). The best kind present is used: flat
 //    pads (κ_f = 0, no amplification of errors: §2.3 "a flat tip is best"), else the palm, else
-//    round pads, else the runner's increment; a pad using 90 % of its friction cone is taken to
-//    slide and left out. Measured on the paper ball over one revolution: 5° of drift, against
-//    the runner's estimate's 60° (its phase-1 rotation lags, and its orientation moves while the
-//    object is held still). It fails where the holders slide unnoticed (the ridge run, when the
-//    exploration stalls at the ridge: tens of degrees). The round pad's contact kinematics
-//    disagree with the truth by ~7° per phase 1 (Bullet's contact on it is not where the ball's
-//    and the pad's normals meet), which is why it comes last.
+//    the runner's increment, else round pads. A contact is left out while it slides: a friction
+//    use |f_t| / μ̂ f_n between 0.95 and 1.05, μ̂ being the builder's own kinetic friction
+//    estimate once usable (the planner's μ before), and for 20 ms after (stick-slip alternates
+//    sliding and sticking ticks); and while it lies within 3 mm of a feature the estimate found
+//    (there the object is not the circle the formula assumes). Measured: the paper ball, 3–6° of
+//    drift over one revolution (robustness ensemble); the ridge run, 1° at the end (it was 29°
+//    while a flat holder sliding at μk = 0.8 < 0.9 · the planner's μ = 1 went unnoticed). It still
+//    fails where the exploration goes back and forth over the ridge for a minute (hold force
+//    0.5 N in the ensemble: 45–110° off), the ball pivoting on its ridge on the palm.
 //  - position: the runner's centre estimate, except while the palm holds, when it comes from the
-//    palm and the holding fingers only (c = p − R̂ n), R̂ the estimated radius; low-passed (20 ms).
+//    palm alone once the object is known to be round (the palm's normal is exact; a holding pad
+//    resting on a ridge's flank put the centre 3–5 mm off), else from the palm and the holding
+//    fingers (c = p − R̂ n), contacts on a found feature left out; R̂ the estimated radius;
+//    low-passed (20 ms).
 // Still segments: while the palm and a finger hold the object (phases 2 and 3 after their
 // start-up), the moving finger's samples share one object pose, so curvature fitted along them
 // is independent of any pose estimate. A segment ends when the object has turned by more than
@@ -109,6 +114,8 @@ struct TickSample {
   std::array<TickFinger, 2> fingers{};
   bool palm_touching = false;    // the object touches the palm this tick
   Vec2 p_WC_palm_W{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  double palm_normal_N = std::numeric_limits<double>::quiet_NaN();      // palm on the object, +y
+  double palm_tangential_N = std::numeric_limits<double>::quiet_NaN();  // palm on the object, +x
   haptex_pose2 X_WO_est{};       // the runner's object estimate (never the truth)
   bool estimate_valid = false;
 };
@@ -117,14 +124,14 @@ struct TickSample {
 // (finger kinematics only; its X_WO is NOT read), the task of the step just taken (phase, roles,
 // ramp, the object estimate, the debounced contact flags), and the hand's sensing of the new
 // state: whether each fingertip touches, its contact point and outward normal, the total force
-// of the fingertip on the object (W), and the palm contact. Tactile frames are optional
+// of the fingertip on the object (W), and the palm contact and force. Tactile frames are optional
 // (nullptr: none).
 TickSample make_tick_sample(const haptex_world_view& view, const haptex_task& task,
                             const std::array<bool, 2>& touching,
                             const std::array<Vec2, 2>& p_WC_W,
                             const std::array<Vec2, 2>& n_out_W,
                             const std::array<Vec2, 2>& f_tip_on_object_W,
-                            bool palm_touching, Vec2 p_WC_palm_W,
+                            bool palm_touching, Vec2 p_WC_palm_W, Vec2 f_palm_on_object_W,
                             const haptex_tactile_frame* tactile_left = nullptr,
                             const haptex_tactile_frame* tactile_right = nullptr);
 

@@ -197,6 +197,44 @@ TEST(ObjectModel, LearnsTheBallFromASyntheticExploration) {
   }
 }
 
+// A holding pad that slides is no rolling reference. After a learning exploration (μ̂_k = 0.8,
+// below the planner's μ = 1) the ball rolls 10° CCW on the palm, its centre moving by −R Δθ, while
+// the left pad slides along with it at μk: the pad's own kinematics read no turn at all, the
+// palm's read the truth. The builder must take the palm's.
+TEST(ObjectModel, AHolderSlidingAtTheLearnedFrictionIsNotReadAsRolling) {
+  const PluginRegistry reg = registry();
+  PluginInstance est = make_estimator(reg, "haptex.estimator.profile_fit");
+  ObjectModelBuilder b(config(), &est);
+  Scene scene;
+  scene.run_cycles(b, 3);
+  ASSERT_TRUE(b.object_model_json()["friction"]["usable"].get<bool>());
+  ++scene.phase_index;
+  const double h = 1e-3, turn = 10 * kDeg;
+  const int ticks = 700;  // 0.3 s start-up, 0.3 s rolling, 0.1 s still
+  const double theta_model_0 = b.frame_W().theta_rad, theta_0 = scene.theta;
+  for (int k = 0; k < ticks; ++k) {
+    const double pt = k * h;
+    if (k >= 300 && k < 600) {  // after the start-up: roll on the palm
+      const double d = turn / 300;
+      scene.theta += d;
+      scene.C.x -= kR * d;
+    }
+    scene.contact_angle_O[0] = kPi - scene.theta;  // the pad stays at 180° in W: it slides
+    TickSample s = scene.sample(2, pt, true);
+    s.palm_normal_N = 0.6;
+    s.palm_tangential_N = 0.0;
+    s.fingers[0] = scene.pad(0, false, true, pt, Vec2{});
+    s.fingers[0].tangential_N = -scene.mu * s.fingers[0].normal_N;  // sliding at μk
+    s.fingers[1] = scene.pad(1, true, false, pt, Vec2{});
+    ASSERT_EQ(b.add_tick(s), "");
+    scene.t += h;
+    ++scene.tick;
+  }
+  EXPECT_NEAR(scene.theta - theta_0, turn, 1e-12);
+  EXPECT_NEAR(b.frame_W().theta_rad - theta_model_0, turn, 0.3 * kDeg);
+  EXPECT_NEAR(b.frame_W().x_m, scene.C.x, 0.05e-3);  // the centre from the palm, settled
+}
+
 TEST(ObjectModel, AWrongInitialModelIsReplacedByTheEstimate) {
   const PluginRegistry reg = registry();
   PluginInstance est = make_estimator(reg, "haptex.estimator.profile_fit");
@@ -332,13 +370,15 @@ TEST(MakeTickSample, FillsFromTheSensingAndNeverReadsTheTruth) {
   task.object.valid = 1;
   const std::array<Vec2, 2> p{Vec2{0.0025, 0.1}, Vec2{}}, n{Vec2{0.0, -2.0}, Vec2{}};
   const std::array<Vec2, 2> f{Vec2{0.1, 0.3}, Vec2{}};  // the pad's force on the object
-  const TickSample s = make_tick_sample(v, task, {true, false}, p, n, f, true, Vec2{0.0, 0.0});
+  const TickSample s = make_tick_sample(v, task, {true, false}, p, n, f, true, Vec2{0.0, 0.0}, Vec2{0.1, 0.5});
   EXPECT_EQ(s.time_s, 1.25);
   EXPECT_EQ(s.phase, HAPTEX_TASK_PHASE2);
   EXPECT_EQ(s.phase_index, 4u);
   EXPECT_EQ(s.X_WO_est.x_m, 0.001);  // the estimate, not view.X_WO
   EXPECT_EQ(s.X_WO_est.theta_rad, 0.3);
   EXPECT_TRUE(s.palm_holds && s.palm_touching);
+  EXPECT_EQ(s.palm_normal_N, 0.5);  // the palm's force on the object: +y normal, +x tangential
+  EXPECT_EQ(s.palm_tangential_N, 0.1);
   const TickFinger& l = s.fingers[0];
   EXPECT_TRUE(l.touching && l.in_contact && l.is_holding && !l.is_moving);
   EXPECT_NEAR(l.n_out_W.y, -1.0, 1e-15);  // normalised
