@@ -322,7 +322,7 @@ function plots() {
   for (const p of DATA.plots) {
     const series = p.series.map((se) => {
       const c = SERIES_COLOURS[se.finger !== undefined ? se.finger : 3];
-      return { name: se.name, t: se.t, y: se.y, colour: c, dash: se.style === "dashed" ? "6 3" : null,
+      return { name: se.name, t: se.t, y: se.y, colour: c, dash: se.style === "dashed" ? "6 3" : se.style === "dotted" ? "2 3" : null,
         width: se.style === "light" ? 1 : 1.6, opacity: se.style === "light" ? 0.45 : null };
     });
     const marks = (p.marks || []).map((mk) => ({ t: mk.t, kind: mk.kind, colour: FINGER[mk.finger] ? FINGER[mk.finger].ink : "#333" }));

@@ -165,7 +165,7 @@ std::vector<Phase> collect_phases(const std::vector<json>& events, const json& s
 bool wanted_column(const std::string& c) {
   static const std::set<std::string> exact = {
       "time_s", "tick", "phase", "object_x_m", "object_y_m", "object_theta_rad", "est_x_m", "est_y_m",
-      "est_theta_rad", "hold_margin_deg", "next_margin_deg", "bypass_margin_deg", "palm_normal_force_N"};
+      "est_theta_rad", "model_theta_rad", "hold_margin_deg", "next_margin_deg", "bypass_margin_deg", "palm_normal_force_N"};
   if (exact.count(c)) return true;
   for (const char* f : kFingerNames) {
     const std::string p = std::string(f) + "_";
@@ -611,6 +611,8 @@ json plots_json(const Inputs& in, size_t buckets) {
     p["series"].push_back(series_json("true", t, unwrapped_deg(ts.at("object_theta_rad")), buckets, 3));
     if (ts.has("est_theta_rad"))
       p["series"].push_back(series_json("estimated", t, unwrapped_deg(ts.at("est_theta_rad")), buckets, 3, "dashed"));
+    if (ts.has("model_theta_rad"))  // the object model's frame: what places the touched contour
+      p["series"].push_back(series_json("object model", t, unwrapped_deg(ts.at("model_theta_rad")), buckets, 4, "dotted"));
     add(std::move(p));
   }
   if (ts.has("object_x_m") && ts.has("object_y_m") && !t.empty()) {
