@@ -101,6 +101,27 @@ TEST(Exploration, BallTurnsAFullRevolutionWithoutLosingTheGrasp) {
     for (double v : t.column(hop)) ASSERT_EQ(v, 0.0) << hop;
 }
 
+// Joint range against object size (the paper's discussion: finger workspaces are the most
+// serious limitation). A 40 mm ball (100 g) on the paper hand: with the paper's 110° joints the
+// fingers run out of range within a few cycles and the run ends for want of a stable grasp
+// within the workspace (measured: 6.6 s, −14°); the same start with 180° joints keeps turning
+// (measured: −63° at 20 s, a full revolution in 108 s, no grasp lost).
+TEST(Exploration, JointRangeLimitsTheLargerBall) {
+  const TrialRun narrow("paper/ball_40mm.yaml", "--no-report", "ball40_110");
+  ASSERT_EQ(narrow.result.exit_code, 0) << narrow.result.output;
+  const nlohmann::json n = narrow.summary();
+  EXPECT_EQ(n["status"], "terminated") << n.dump(2);
+  EXPECT_EQ(n["termination_reason"], "no stable grasp within the workspace");
+  const double narrow_deg = n["object_rotation_deg"].get<double>();
+  EXPECT_GT(narrow_deg, -30.0);
+  const TrialRun wide("paper/ball_40mm_180deg.yaml", "--no-report --set duration_s=20", "ball40_180");
+  ASSERT_EQ(wide.result.exit_code, 0) << wide.result.output;
+  const nlohmann::json w = wide.summary();
+  EXPECT_NE(w["status"], "terminated") << w.dump(2);  // still exploring when the 20 s are up
+  EXPECT_LT(w["object_rotation_deg"].get<double>(), narrow_deg - 30.0) << "180° joints get further";
+  EXPECT_EQ(w["grasp_lost_events"].get<long>(), 0);
+}
+
 // The ridge (3 mm high, 4 mm wide, starting on top of the ball) reaches the right fingertip
 // after about 90 degrees of clockwise turning. The round pad touches it beside the contact
 // (two patches with different normals) and pushing on would drag the ball back, so the moving
@@ -132,7 +153,9 @@ TEST(Exploration, RidgeIsCrossedByHoppingThenTheWorkspaceEndsTheRun) {
     if (e["event"] == "slip_onset_true") {
       ++onset_lines;
       stick_slip_lines += e["stick_slip"].get<bool>() ? 1 : 0;
-      if (e["stick_slip"].get<bool>()) EXPECT_LT(e["stick_before_s"].get<double>(), 0.2) << e.dump();
+      if (e["stick_slip"].get<bool>()) {
+        EXPECT_LT(e["stick_before_s"].get<double>(), 0.2) << e.dump();
+      }
     }
   long onsets = 0, stick_slip = 0;
   for (const char* f : {"left", "right"}) {
