@@ -4,7 +4,7 @@
 # sphere (radius 22 mm): it does not know about the corners. The paper reports that rotating
 # about a sharp corner drives a finger to its workspace limit before a stable grasp for the next
 # phase exists, and that the cycle sometimes recovers by a bypass (transition 4). Compare the
-# 180° joint ranges with --set (see the README of experiments/paper, or the lead's report):
+# 180° joint ranges with --set (experiments/paper/square_180deg.yaml has them; README, "The exploration cycle"):
 #   --set hand.left.joint_min_deg=[-50,-175,-135] --set hand.left.joint_max_deg=[130,5,45]
 #   --set hand.right.joint_min_deg=[-130,-5,-45] --set hand.right.joint_max_deg=[50,175,135]
 name: paper_square_180deg
