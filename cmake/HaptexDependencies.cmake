@@ -3,6 +3,8 @@ find_package(PkgConfig REQUIRED)
 # Bullet in double precision. Plain find_package(Bullet) silently gives the float build.
 pkg_check_modules(BULLET64 REQUIRED IMPORTED_TARGET bullet-float64)
 add_library(Bullet::Bullet64 ALIAS PkgConfig::BULLET64)
+# Clipper 6 (polygon union of mesh sections: objects/polygon_union.cc)
+pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres 2.1 REQUIRED)
 find_package(assimp 5.2 REQUIRED)

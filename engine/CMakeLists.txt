@@ -1,6 +1,6 @@
 # Engine modules. Each heavy dependency is linked PRIVATE by exactly one module:
 #   Bullet -> world, YAML -> experiment (and sweep-file parsing in sweep, to fold into experiment),
-#   Ceres -> estimation, assimp -> geometry.
+#   Ceres -> estimation, assimp -> geometry, Clipper -> objects (polygon_union.cc).
 # Modules list their sources by folder (CONFIGURE_DEPENDS re-globs when files are added).
 
 add_library(haptex_plugin_api INTERFACE)
@@ -29,7 +29,7 @@ target_compile_definitions(haptex_core PRIVATE
   HAPTEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HAPTEX_BUILD_PLUGIN_DIR="${HAPTEX_PLUGIN_OUTPUT_DIR}")
 haptex_module(geometry DEPS haptex::core PRIVATE_DEPS assimp::assimp)
-haptex_module(objects DEPS haptex::core haptex::geometry)
+haptex_module(objects DEPS haptex::core haptex::geometry PRIVATE_DEPS PkgConfig::POLYCLIPPING)
 haptex_module(world DEPS haptex::core haptex::objects PRIVATE_DEPS Bullet::Bullet64)
 haptex_module(plugin_host DEPS haptex::core haptex::experiment PRIVATE_DEPS ${CMAKE_DL_LIBS})
 haptex_module(experiment DEPS haptex::core PRIVATE_DEPS ${HAPTEX_YAML_TARGET})

@@ -200,7 +200,7 @@ int cmd_place(const PlaceOptions& o) {
   const ObjectConfig& obj = cfg.scene.object;
   std::vector<Vec2> points_W, normals_W;
   true_contour_W(obj, 1e-3 * o.spacing_mm, points_W, normals_W);
-  std::printf("# haptex place %s: both pads %.2f mm into the object's section at z = 0, facing it\n",
+  std::printf("# haptex place %s: both pads %.2f mm into the object's true contour (its section at z = 0; a mesh's outline over the pads' depth), facing it\n",
               o.experiment.c_str(), o.preload_mm);
   std::printf("hand:\n");
   bool all_found = true;

@@ -3,8 +3,8 @@
 # hand and forces of explore_tomato_soup_can.yaml. The planner's model: a 17 mm circle.
 # Real mass (66 g). Expected, as the paper (sec. 4.1) for long thin objects: the exploration ends
 # with "no stable grasp within the workspace". Measured: the phase-1 grasp on the curved end is
-# below stop_margin_deg at once; phase 2 runs 0.85 s, then neither phase 3's grasp nor the bypass
-# target's is stable: terminated after 0.9 s, 4 deg.
+# below stop_margin_deg at once; phase 2 runs 0.45 s, then neither phase 3's grasp nor the bypass
+# target's is stable: terminated after 0.51 s, +3 deg, 2.4 % of the true contour touched.
 #
 # Hand: the paper's hand scaled 1.5x for objects about 1.5x the paper's ball (links 67.5/52.5/37.5
 # mm, 9 mm link radius, pads 20 mm half-width; the right pad a round arc of 37.5 mm, 6 mm thick so
@@ -30,7 +30,7 @@ hand:
     link_radius_m: 0.009
     joint_min_deg: [-15, -150, -100]
     joint_max_deg: [95, -40, 10]
-    initial_joint_deg: [17.9666275418565, -72.7558545035166, -21.8969518202119]
+    initial_joint_deg: [22.809198166505738, -74.632380220926834, -23.982567836106437]
     tip: {shape: flat, half_width_m: 0.02}
   right:
     base_W: {x_m: 0.075, y_m: -0.05, theta_deg: 90}
@@ -38,7 +38,7 @@ hand:
     link_radius_m: 0.009
     joint_min_deg: [-95, 40, -10]
     joint_max_deg: [15, 150, 100]
-    initial_joint_deg: [-27.1244082703089, 89.6702837366402, 30.1217186820543]
+    initial_joint_deg: [-41.228440616805734, 105.91724589887075, 30.314984510737407]
     tip: {shape: round, radius_m: 0.0375, half_width_m: 0.02, thickness_m: 0.006}
 object:
   file: ../../objects/ycb/banana.yaml

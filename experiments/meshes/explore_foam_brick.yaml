@@ -2,8 +2,9 @@
 # 73 x 91 mm, with the cycle of experiments/paper/ball.yaml. The planner's model: a 35 mm circle.
 # Real mass (28 g): the ball's forces (internal 0.6 N, hold 0.6 N, moving finger 0.3 N).
 # Measured: not explored. The flat faces pivot on the pads (as on experiments/paper/square.yaml) and
-# the light brick is pushed out of the holding grasp in the first cycle; ends "no stable grasp
-# within the workspace" after about 1 s. (With the can's 4 N squeeze it is thrown out in 0.4 s.)
+# the light brick is pushed out of the grasp in the first cycle; ends "no stable grasp within the
+# workspace" after 0.12 s (phase 1 loses the grasp at once, the bypass into phase 3 loses it too;
+# +25 deg). (With the can's 4 N squeeze it is thrown out in 0.4 s.)
 #
 # Hand: the paper's hand scaled 1.5x for objects about 1.5x the paper's ball (links 67.5/52.5/37.5
 # mm, 9 mm link radius, pads 20 mm half-width; the right pad a round arc of 37.5 mm, 6 mm thick so
@@ -29,7 +30,7 @@ hand:
     link_radius_m: 0.009
     joint_min_deg: [-15, -150, -100]
     joint_max_deg: [95, -40, 10]
-    initial_joint_deg: [45.7088775354743, -107.05093018256, -35.1669015522063]
+    initial_joint_deg: [47.00017804081709, -109.87794881091986, -30.490919125724631]
     tip: {shape: flat, half_width_m: 0.02}
   right:
     base_W: {x_m: 0.075, y_m: -0.05, theta_deg: 90}
@@ -37,7 +38,7 @@ hand:
     link_radius_m: 0.009
     joint_min_deg: [-95, 40, -10]
     joint_max_deg: [15, 150, 100]
-    initial_joint_deg: [-31.5217377331717, 76.5869357316322, 26.2527598339196]
+    initial_joint_deg: [-31.831668403311305, 76.523715078777656, 26.423906614557477]
     tip: {shape: round, radius_m: 0.0375, half_width_m: 0.02, thickness_m: 0.006}
 object:
   file: ../../objects/ycb/foam_brick.yaml

@@ -32,7 +32,7 @@ hand:
     link_radius_m: 0.009
     joint_min_deg: [-15, -150, -100]
     joint_max_deg: [95, -40, 10]
-    initial_joint_deg: [50.0266457254019, -107.550007218204, -31.2351988233958]
+    initial_joint_deg: [52.777330363706113, -108.59266263296671, -30.563148077119113]
     tip: {shape: flat, half_width_m: 0.02}
   right:
     base_W: {x_m: 0.075, y_m: -0.05, theta_deg: 90}
@@ -40,7 +40,7 @@ hand:
     link_radius_m: 0.009
     joint_min_deg: [-95, 40, -10]
     joint_max_deg: [15, 150, 100]
-    initial_joint_deg: [-52.1681645504619, 108.982876195411, 30.2492311868585]
+    initial_joint_deg: [-54.786642016649914, 109.69522402795303, 31.313518112106376]
     tip: {shape: round, radius_m: 0.0375, half_width_m: 0.02, thickness_m: 0.006}
 object:
   file: ../../objects/ycb/mustard_bottle.yaml

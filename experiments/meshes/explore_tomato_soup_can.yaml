@@ -4,8 +4,9 @@
 # truth). Real mass (349 g): phase 1 lifts it (phase1_palm_contact: false, the palm's friction
 # would brake the turn), so the squeeze must carry 3.4 N at friction_cone_use 0.6 (>= 2.9 N per
 # finger): internal_force_N 4, max_squeeze_N 8, and the margin LP's force bound 10 N.
-# Measured (1 ms steps): 15 cycles in 33 s, coverage 98 %; the can turns to about -255 deg, then at
-# 32.8 s a phase 1 ends at the joint limits with no stable grasp and the can rolls out of the hand.
+# Measured (1 ms steps): 5 cycles in 17 s (6 phase 1, 6 phase 2, 5 phase 3), coverage 85 % of the
+# true contour; the can turns to -169 deg, then at 16.9 s both pads lose it in a phase 2 and the
+# run ends "no stable grasp within the workspace".
 #
 # Hand: the paper's hand scaled 1.5x for objects about 1.5x the paper's ball (links 67.5/52.5/37.5
 # mm, 9 mm link radius, pads 20 mm half-width; the right pad a round arc of 37.5 mm, 6 mm thick so
@@ -31,7 +32,7 @@ hand:
     link_radius_m: 0.009
     joint_min_deg: [-15, -150, -100]
     joint_max_deg: [95, -40, 10]
-    initial_joint_deg: [40.4049126483027, -99.2591533499743, -30.686882902062]
+    initial_joint_deg: [40.526232665239881, -99.38352893071179, -30.575196596290681]
     tip: {shape: flat, half_width_m: 0.02}
   right:
     base_W: {x_m: 0.075, y_m: -0.05, theta_deg: 90}
@@ -39,7 +40,7 @@ hand:
     link_radius_m: 0.009
     joint_min_deg: [-95, 40, -10]
     joint_max_deg: [15, 150, 100]
-    initial_joint_deg: [-42.4314305366657, 100.855321036905, 30.6992438202649]
+    initial_joint_deg: [-41.963817688047698, 99.385550077106359, 30.283699057360362]
     tip: {shape: round, radius_m: 0.0375, half_width_m: 0.02, thickness_m: 0.006}
 object:
   file: ../../objects/ycb/tomato_soup_can.yaml

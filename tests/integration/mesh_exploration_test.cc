@@ -96,6 +96,9 @@ TEST(MeshExploration, BananaEndsForWantOfAStableGrasp) {
   EXPECT_EQ(s["termination_reason"], "no stable grasp within the workspace");
   EXPECT_LT(std::abs(s["object_rotation_deg"].get<double>()), 20.0);
   EXPECT_LT(s["sim_time_s"].get<double>(), 5.0);
+  // the pads touch the banana 3-8 mm outside its section at z = 0: only the outline of the pads'
+  // slab puts their contacts on the truth, so coverage counts them (0 with the z = 0 section)
+  EXPECT_GT(s["coverage"]["either"].get<double>(), 0.01) << s["coverage"].dump();
 }
 
 // What the brick and the bottle achieve now (not yet the paper's behaviour; see the experiment

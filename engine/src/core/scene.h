@@ -42,6 +42,12 @@ struct WorldConfig {
   int solver_iterations = 10;  // Bullet constraint-solver iterations; [1, 1000]
 };
 
+// Extent of every fingertip pad along z (out of the hand plane), centred on z = 0. The pads touch
+// an object anywhere in the slab |z| <= kFingertipPadDepth_m / 2, so the ground-truth contour of
+// an object that is not a prism (a scanned mesh) is the outline of that slab, not only the
+// section at z = 0.
+inline constexpr double kFingertipPadDepth_m = 0.016;
+
 enum class TipShape { flat, round };
 
 struct TipConfig {

@@ -1,9 +1,10 @@
 // Objects with mesh geometry: convex collision parts, mass properties of the closed mesh and the
-// cross-section at z = 0 as the ground-truth contour.
+// outline of the fingertips' slab about z = 0 as the ground-truth contour.
 #include "objects/mesh_object.h"
 
 #include "core/errors.h"
 #include "geometry/mesh.h"
+#include "objects/polygon_union.h"
 
 #include <algorithm>
 #include <cmath>
@@ -88,24 +89,27 @@ ObjectGeometry build_mesh_geometry(const ObjectConfig& o) {
 TrueContour mesh_true_contour(const ObjectConfig& o, double spacing_m) {
   const MeshConfig& mc = o.mesh;
   const LoadedMesh mesh = load_mesh(mc.file, mc.scale_to_m());
-  const MeshSection section = slice_mesh(mesh.mesh, 0.0);
-  const std::vector<Vec2>* outer = nullptr;
-  double best = 0.0;
-  for (const std::vector<Vec2>& loop : section.loops) {
-    const double a = std::abs(polygon_area(loop));
-    if (a > best) {
-      best = a;
-      outer = &loop;
-    }
+  // The pads touch the mesh anywhere in the slab |z| <= kFingertipPadDepth_m / 2 (a scanned
+  // object is no prism: the banana's section at z = 0 lies 3-8 mm inside where the pads touch
+  // it). So the truth is the outline of the slab: the union of its sections, taken every
+  // kSliceStep_m (between two slices a surface of slope s hides at most s * step / 2).
+  constexpr double kSliceStep_m = 2.5e-4;
+  const double half_slab_m = 0.5 * kFingertipPadDepth_m;
+  const int num_slices = static_cast<int>(std::lround(2.0 * half_slab_m / kSliceStep_m));
+  std::vector<std::vector<Vec2>> section_loops;
+  size_t open_chains = 0;
+  for (int k = 0; k <= num_slices; ++k) {
+    MeshSection section = slice_mesh(mesh.mesh, -half_slab_m + k * (2.0 * half_slab_m / num_slices));
+    open_chains += section.open_chains;
+    for (std::vector<Vec2>& loop : section.loops) section_loops.push_back(std::move(loop));
   }
-  if (!outer)
-    throw InputError(mc.file + ": the mesh has no closed cross-section with the hand plane z = 0" +
-                     (section.open_chains ? " (" + std::to_string(section.open_chains) +
-                                                " open chains: the mesh is not closed there)"
-                                          : std::string()) +
+  std::vector<Vec2> loop = largest_union_outline(section_loops);
+  if (loop.size() < 3)
+    throw InputError(mc.file + ": the mesh has no closed cross-section within the fingertips' slab |z| <= " +
+                     num(half_slab_m * 1e3) + " mm of the hand plane z = 0" +
+                     (open_chains ? " (" + std::to_string(open_chains) + " open chains: the mesh is not closed there)"
+                                  : std::string()) +
                      "; allowed: a closed mesh that crosses z = 0 of its own frame");
-  std::vector<Vec2> loop = *outer;
-  if (polygon_area(loop) < 0.0) std::reverse(loop.begin(), loop.end());  // inward-facing mesh
   const SampledLoop s = resample_loop(loop, spacing_m);
   TrueContour c;
   c.points_O = s.points;

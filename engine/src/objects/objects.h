@@ -1,6 +1,7 @@
 // Object descriptions turned into what the physics needs (convex primitive parts, mass
 // properties) and into the ground truth used for scoring (the cross-section contour where the
-// object meets the hand plane z = 0, its curvature along arc length, and its features).
+// object meets the hand plane z = 0, its curvature along arc length, and its features; for a
+// mesh, which is no prism, the outline of the slab the fingertip pads span, |z| <= 8 mm).
 // Pure geometry: no Bullet, no YAML.
 //
 // Frames. O is the object frame of ObjectConfig::X_WO: for a sphere or disc (with or without
@@ -142,7 +143,10 @@ struct TrueContour {
 // compound's parts do not form one connected cross-section.
 ObjectGeometry build_object_geometry(const ObjectConfig& object);
 
-// Cross-section at z = 0, sampled every `spacing_m` (default 0.1 mm).
+// Cross-section at z = 0, sampled every `spacing_m` (default 0.1 mm). For a mesh: the outer
+// outline of the union of its sections over |z| <= kFingertipPadDepth_m / 2 (core/scene.h),
+// where the pads can touch it; for the primitives, which are prisms or spheres centred on z = 0,
+// the two are the same.
 // @throws ConfigError as build_object_geometry; std::invalid_argument if spacing_m <= 0 or gives
 // more than 10^8 samples.
 TrueContour true_contour(const ObjectConfig& object, double spacing_m = 1e-4);

@@ -68,7 +68,7 @@ using world_detail::collision_filter;
 
 constexpr double kPalmDepth_m = 0.03;   // palm extent along z
 constexpr double kPalmMargin_m = 0.001;  // inside the box: Bullet keeps a box's outer size
-constexpr double kPadDepth_m = 0.016;   // fingertip pad extent along z
+constexpr double kPadDepth_m = kFingertipPadDepth_m;  // fingertip pad extent along z (core/scene.h)
 constexpr double kPadMargin_m = 0.0005;
 constexpr int kArcSegments = 128;       // round tip (r = 25 mm): facet normals within ±3.2 mrad, sagitta 0.13 µm
 constexpr double kSceneHalfExtent_m = 1.0;  // the object has left the scene beyond |x|,|y| > this

@@ -73,6 +73,30 @@ TEST(MeshObject, SphereMassPropertiesAndContour) {
   EXPECT_NEAR(len, c.perimeter_m, 1e-12);
 }
 
+// A mesh that is no prism: the pads (16 mm deep, centred on z = 0) touch a sphere whose centre
+// lies 5 mm above the hand plane on its equator, so the true contour is the 20 mm circle, not
+// the section at z = 0 (sqrt(20^2 - 5^2) = 19.36 mm). A sphere 12 mm up reaches the slab's top,
+// z = 8 mm: sqrt(20^2 - 4^2) = 19.60 mm.
+TEST(MeshObject, TheContourOfAMeshIsTheOutlineOfThePadsSlab) {
+  ScratchDir dir("slab_obj");
+  for (const double z_centre_mm : {5.0, 12.0}) {
+    SCOPED_TRACE(z_centre_mm);
+    ObjectConfig o = mesh_object(dir.write("s.obj", to_obj({translated(make_icosphere(20.0, 5), 0, 0, z_centre_mm)})));
+    o.mesh.units = MeshUnits::mm;
+    const double slab_top_mm = 0.5 * kFingertipPadDepth_m * 1e3;
+    const double r_mm = z_centre_mm <= slab_top_mm
+                            ? 20.0
+                            : std::sqrt(20.0 * 20.0 - (z_centre_mm - slab_top_mm) * (z_centre_mm - slab_top_mm));
+    const TrueContour c = true_contour(o);
+    EXPECT_NEAR(c.perimeter_m / (2 * kPi * r_mm * 1e-3), 1.0, 2e-3);
+    for (size_t i = 0; i < c.points_O.size(); ++i)
+      ASSERT_NEAR(std::hypot(c.points_O[i].x, c.points_O[i].y) * 1e3, r_mm, 0.06) << i;
+  }
+  // a prism: the outline is its section (the extruded L, |z| <= 10 mm)
+  const TrueContour l = true_contour(mesh_object(write_l(dir).visual));
+  EXPECT_NEAR(l.perimeter_m, 0.16, 1e-9);  // an L's perimeter is its 40 x 40 mm bounding box's
+}
+
 TEST(MeshObject, LShapeDecompositionFromAFile) {
   ScratchDir dir("l_obj");
   const LFiles f = write_l(dir);
@@ -155,13 +179,13 @@ TEST(MeshObject, UnusableMeshesNameTheFile) {
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), StartsWith(p + ": the mesh encloses no volume"));
   }
-  // a solid that does not cross z = 0
+  // a solid entirely above the pads' slab (|z| <= 8 mm)
   const std::string q = dir.write("high.obj", to_obj({translated(make_box_mesh(0.01, 0.01, 0.01), 0, 0, 0.05)}));
   try {
     (void)true_contour(mesh_object(q));
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), StartsWith(q + ": the mesh has no closed cross-section with the hand plane z = 0"));
+    EXPECT_THAT(e.what(), StartsWith(q + ": the mesh has no closed cross-section within the fingertips' slab |z| <= 8 mm"));
   }
   EXPECT_THROW((void)build_object_geometry(mesh_object(dir.str() + "/missing.obj")), InputError);
 }
