@@ -293,6 +293,25 @@ int cmd_import_mesh(ImportMeshOptions o) {
   std::printf("  section at z = 0: %zu loop(s), outer area %.1f mm^2, perimeter %.1f mm%s\n", section.loops.size(),
               1e6 * std::abs(area), 1e3 * perimeter,
               section.open_chains ? (" (" + std::to_string(section.open_chains) + " open chains)").c_str() : "");
+  // where the hand plane cuts the object: the pads span |z| <= 8 mm, so an object whose centre of
+  // mass lies far from z = 0 is held off its middle (translate the mesh in z to centre it)
+  std::printf("  hand plane z = 0: %.1f mm from the centre of mass (the pads span |z| <= %.0f mm)\n", -1e3 * mp.com_m.z,
+              0.5e3 * kFingertipPadDepth_m);
+  {
+    // the ground truth scoring uses: the outline over the pads' depth (objects.h, true_contour)
+    ObjectConfig truth;
+    truth.shape = ObjectShape::mesh;
+    truth.mesh.file = o.file;
+    truth.mesh.scale = scale;
+    truth.mass_kg = 1.0;
+    try {
+      const TrueContour c = true_contour(truth, 2e-4);
+      std::printf("  true contour (outline of the pads' slab |z| <= %.0f mm): perimeter %.1f mm\n",
+                  0.5e3 * kFingertipPadDepth_m, 1e3 * c.perimeter_m);
+    } catch (const std::exception& e) {
+      std::printf("  true contour: none (%s)\n", e.what());
+    }
+  }
 
   std::string collision_file;
   if (o.collision.rfind("file:", 0) == 0) {

@@ -1,0 +1,78 @@
+// `haptex import-mesh` end to end through the real executable: a shared YCB scan becomes an object
+// file that loads and whose report matches the geometry module's own answers; an unusable file is
+// exit 4 naming it, and nothing is written.
+#include "support/csv.h"
+
+#include "objects/objects.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+namespace haptex::test {
+namespace {
+
+const std::string kHaptex = std::string(HAPTEX_BINARY_DIR) + "/bin/haptex";
+const std::string kSource = HAPTEX_SOURCE_DIR;
+const std::string kYcb = kSource + "/../shared/testdata/meshes/ycb";
+
+// The number printed after `label` on the report line that contains it (NaN when absent).
+double number_after(const std::string& text, const std::string& label) {
+  const size_t at = text.find(label);
+  if (at == std::string::npos) return std::nan("");
+  return std::strtod(text.c_str() + at + label.size(), nullptr);
+}
+
+TEST(ImportMeshCommand, WritesAnObjectFileWhoseTruthItReports) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("haptex_import_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const std::string out = (dir / "banana.yaml").string();
+  const std::string mesh = kYcb + "/YcbBanana/textured_simple_reoriented.obj";
+  const CommandResult r = run_command(kHaptex + " import-mesh " + mesh + " --mass 0.066 --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // a scanned OBJ without its .mtl: a warning, not a failure
+  EXPECT_NE(r.output.find("material library"), std::string::npos) << r.output;
+
+  // the written file loads as an object; its true contour is the one the report printed
+  ObjectConfig o;
+  o.shape = ObjectShape::mesh;
+  o.mesh.file = mesh;
+  o.mass_kg = 0.066;
+  const TrueContour c = true_contour(o, 2e-4);
+  EXPECT_NEAR(number_after(r.output, "|z| <= 8 mm): perimeter "), 1e3 * c.perimeter_m, 0.05) << r.output;
+  // the banana is no prism: the outline over the pads' depth is longer than the section at z = 0
+  // (316.4 mm against 414.6 mm)
+  const double section_perimeter_mm = number_after(r.output, "mm^2, perimeter ");
+  ASSERT_TRUE(std::isfinite(section_perimeter_mm)) << r.output;
+  EXPECT_GT(1e3 * c.perimeter_m, section_perimeter_mm + 50.0) << r.output;
+  // and the hand plane lies 14.9 mm below its centre of mass (the scan's own frame)
+  EXPECT_NEAR(number_after(r.output, "hand plane z = 0: "), -14.9, 0.05) << r.output;
+  const std::string text = read_file(out);
+  EXPECT_NE(text.find("shape: mesh"), std::string::npos) << text;
+  EXPECT_NE(text.find("mass_kg: 0.066"), std::string::npos) << text;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ImportMeshCommand, AnUnusableFileIsExitFourNamingItAndWritesNothing) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("haptex_import_bad_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string bad = (dir / "garbage.stl").string();
+  {
+    std::ofstream f(bad, std::ios::binary);
+    f << "solid x\n  facet normal nan nan nan\n  this is not an STL\n";
+  }
+  const std::string out = (dir / "garbage.yaml").string();
+  const CommandResult r = run_command(kHaptex + " import-mesh " + bad + " --out " + out);
+  EXPECT_EQ(r.exit_code, 4) << r.output;
+  EXPECT_NE(r.output.find(bad), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace haptex::test
