@@ -1,12 +1,9 @@
-# experiments/paper/square.yaml with the 180 deg joint ranges of its header comment.
-# The paper's simulated square (§4.1, Fig. 3): a 40 mm block on the palm, explored clockwise with
-# the same hand, controller and planner as experiments/paper/ball.yaml. The planner's model is a
-# sphere (radius 22 mm): it does not know about the corners. The paper reports that rotating
-# about a sharp corner drives a finger to its workspace limit before a stable grasp for the next
-# phase exists, and that the cycle sometimes recovers by a bypass (transition 4). Compare the
-# 180° joint ranges with --set (experiments/paper/square_180deg.yaml has them; README, "The exploration cycle"):
-#   --set hand.left.joint_min_deg=[-50,-175,-135] --set hand.left.joint_max_deg=[130,5,45]
-#   --set hand.right.joint_min_deg=[-130,-5,-45] --set hand.right.joint_max_deg=[50,175,135]
+# experiments/paper/square.yaml with the 180 deg joint ranges (the paper's discussion: more range
+# would let the fingers handle more shapes). The same square, box model, hand and start.
+# Measured (README, "The exploration cycle"): the first phase 1 tips the square 27.8 deg, four
+# bypasses of phase 3 (three recovered), -32.1 deg at 5.9 s, then "no stable grasp within the
+# workspace" — further than the 110 deg joints' -27.3 deg at 4.7 s (over hold force 0.2/0.3/0.4 N x
+# mass 25/30/35 g: -31.7 to -32.4 deg against -27.3 to -27.4 deg).
 name: paper_square_180deg
 description: "The paper square with 180 deg joint ranges (the paper's discussion expects more range to get further)."
 seed: 1
@@ -35,7 +32,7 @@ exploration:
   direction: clockwise
   planner:
     plugin: haptex.planner.heuristic
-  object_model: {shape: sphere, radius_m: 0.022}
+  object_model: {shape: box, size_m: [0.04, 0.04]}
   startup_duration_s: 0.25
   phase_time_limit_s: 8.0
   start_margin_deg: 10

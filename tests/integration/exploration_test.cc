@@ -122,6 +122,51 @@ TEST(Exploration, JointRangeLimitsTheLargerBall) {
   EXPECT_EQ(w["grasp_lost_events"].get<long>(), 0);
 }
 
+// The paper's square (§4.1): rotating about a sharp corner drives a finger to its workspace limit
+// before a stable grasp for the next phase exists, and the cycle recovers by skipping that phase
+// (transition 4). On the shipped experiment (a 40 mm box model, tracked from the contacts): the
+// first phase 1 tips the square onto its palm corner (measured: -25.6 deg on the true body); with
+// the square on that corner no grasp of the right finger and the palm holds it (that finger's face
+// runs through the corner), so phase 2 ends without a stable grasp for phase 3 and bypasses it;
+// the left finger runs into its joint limits; the run ends for want of a stable grasp within the
+// workspace, no grasp lost. Every transition 4 is an events.jsonl line with figure2_label 4, and
+// summary.json says which ones recovered. With 180 deg joints the same square turns further.
+TEST(Exploration, SquareCornerForcesBypassesAndTheCycleRecovers) {
+  const TrialRun run("paper/square.yaml", "--no-report", "square");
+  ASSERT_EQ(run.result.exit_code, 0) << run.result.output;
+  const nlohmann::json s = run.summary();
+  EXPECT_EQ(s["status"], "terminated") << s.dump(2);
+  EXPECT_EQ(s["termination_reason"], "no stable grasp within the workspace");
+  EXPECT_EQ(s["grasp_lost_events"].get<long>(), 0);
+  EXPECT_LT(s["phases"][0]["object_rotation_deg"].get<double>(), -20.0) << "phase 1 tips the square onto its corner";
+  const nlohmann::json& b = s["bypasses"];
+  ASSERT_GE(b["count"].get<int>(), 1) << b.dump(2);
+  EXPECT_GE(b["recovered"].get<int>(), 1) << b.dump(2);
+  int bypass_lines = 0;
+  for (const nlohmann::json& e : read_events(run.dir + "/events.jsonl"))
+    if (e["event"] == "phase_transition" && e["figure2_label"] == 4) {
+      ++bypass_lines;
+      EXPECT_TRUE(e["bypass"].get<bool>());
+      EXPECT_LT(e["next_grasp_margin_deg"].get<double>(), 10.0) << "no stable grasp for the next phase: " << e.dump();
+    }
+  EXPECT_EQ(bypass_lines, b["count"].get<int>());
+  // some finger ended at its joint limits (the workspace margin of a phase reached the limit)
+  double min_margin_deg = 1e9;
+  for (const nlohmann::json& p : s["phases"])
+    if (p.contains("min_workspace_margin_deg"))
+      for (const nlohmann::json& m : p["min_workspace_margin_deg"]) min_margin_deg = std::min(min_margin_deg, m.get<double>());
+  EXPECT_LT(min_margin_deg, 2.0);
+  // the box model's pose, tracked from the contacts, stays on the true square (rotation included)
+  EXPECT_LT(s["object_model"]["frame_error"]["runner_estimate"]["position_m"].get<double>(), 1e-3);
+  EXPECT_LT(std::abs(s["object_model"]["frame_error"]["runner_estimate"]["rotation_deg"].get<double>()), 1.0);
+
+  const TrialRun wide("paper/square_180deg.yaml", "--no-report", "square180");
+  ASSERT_EQ(wide.result.exit_code, 0) << wide.result.output;
+  const nlohmann::json w = wide.summary();
+  EXPECT_LT(w["object_rotation_deg"].get<double>(), s["object_rotation_deg"].get<double>() - 3.0)
+      << "180 deg joints turn the square further";
+}
+
 // The ridge (3 mm high, 4 mm wide, starting on top of the ball) reaches the right fingertip
 // after about 90 degrees of clockwise turning. The round pad touches it beside the contact
 // (two patches with different normals) and pushing on would drag the ball back, so the moving

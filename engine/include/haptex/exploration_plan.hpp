@@ -101,6 +101,61 @@ inline haptex_pose2 contact_tip_pose(const haptex_finger_state& finger, haptex_v
   return {p.x, p.y, phi_W + kPlanPi};
 }
 
+// The model's surface where the ray from its centre at angle_O (object frame) leaves it: the
+// point and the outward unit normal, in W. A circle of radius_m, or a box of box_half_extents_m
+// (the face the ray leaves through gives the normal).
+struct ModelSurfacePoint {
+  haptex_vec2 p_W{};
+  haptex_vec2 n_W{};
+};
+inline bool is_box(const haptex_object_estimate& o) { return o.box_half_extents_m.x > 0 && o.box_half_extents_m.y > 0; }
+inline ModelSurfacePoint model_surface_at(const haptex_object_estimate& o, double angle_O) {
+  const double th = o.X_WO.theta_rad;
+  ModelSurfacePoint s;
+  if (!is_box(o)) {
+    s.n_W = unit_vec(angle_O + th);
+    s.p_W = {o.X_WO.x_m + o.radius_m * s.n_W.x, o.X_WO.y_m + o.radius_m * s.n_W.y};
+    return s;
+  }
+  const double hx = o.box_half_extents_m.x, hy = o.box_half_extents_m.y;
+  const double dx = std::cos(angle_O), dy = std::sin(angle_O);
+  const double tx = std::abs(dx) > 1e-12 ? hx / std::abs(dx) : 1e300;
+  const double ty = std::abs(dy) > 1e-12 ? hy / std::abs(dy) : 1e300;
+  const double t = std::min(tx, ty);
+  const double px = t * dx, py = t * dy;
+  const double nx = tx <= ty ? std::copysign(1.0, dx) : 0.0, ny = tx <= ty ? 0.0 : std::copysign(1.0, dy);
+  const double cs = std::cos(th), sn = std::sin(th);
+  s.p_W = {o.X_WO.x_m + cs * px - sn * py, o.X_WO.y_m + sn * px + cs * py};
+  s.n_W = {cs * nx - sn * ny, sn * nx + cs * ny};
+  return s;
+}
+
+// The tip pose that touches the model surface point s with tip angle theta (a flat pad lies on
+// the surface: its angle is fixed by the normal).
+inline haptex_pose2 surface_tip_pose(const haptex_finger_state& finger, const ModelSurfacePoint& s, double theta) {
+  if (finger.tip_shape == HAPTEX_TIP_ROUND && finger.tip_radius_m > 0) {
+    const double r = finger.tip_radius_m;
+    return {s.p_W.x + r * s.n_W.x + r * std::cos(theta), s.p_W.y + r * s.n_W.y + r * std::sin(theta), theta};
+  }
+  return {s.p_W.x, s.p_W.y, std::atan2(s.n_W.y, s.n_W.x) + kPlanPi};
+}
+
+// Where on its pad a tip at X_WT touches the surface point p_W: the offset along the pad's y axis
+// as a fraction of the half width (a round pad: the arc angle toward p_W over the arc's half angle).
+inline double pad_fraction_at(const haptex_finger_state& finger, const haptex_pose2& X_WT, haptex_vec2 p_W) {
+  const double yx = -std::sin(X_WT.theta_rad), yy = std::cos(X_WT.theta_rad);
+  if (finger.tip_shape == HAPTEX_TIP_ROUND && finger.tip_radius_m > 0) {
+    const double r = finger.tip_radius_m;
+    const double ax = X_WT.x_m - r * std::cos(X_WT.theta_rad), ay = X_WT.y_m - r * std::sin(X_WT.theta_rad);
+    const double dx = p_W.x - ax, dy = p_W.y - ay, d = std::hypot(dx, dy);
+    if (d < 1e-12) return 0.0;
+    const double along = std::asin(std::clamp((dx * yx + dy * yy) / d, -1.0, 1.0));
+    const double edge = std::asin(std::min(1.0, finger.tip_half_width_m / r));
+    return along / edge;
+  }
+  return ((p_W.x - X_WT.x_m) * yx + (p_W.y - X_WT.y_m) * yy) / finger.tip_half_width_m;
+}
+
 // Two-contact Nguyen margin on the model (both normals through the centre): contacts at world
 // angles a and b on a circle: margin = atan μ − (π − Δ)/2, Δ the central angle between them.
 inline double circle_two_contact_margin(double a, double b, double mu) {
@@ -121,6 +176,16 @@ inline void plan_phase1(const haptex_planner_input& in, double rate_rad_s, hapte
     bool ok = true;
     for (int f = 0; f < HAPTEX_NUM_FINGERS && ok; ++f) {
       const haptex_finger_state& finger = in.view->fingers[f];
+      if (in.palm_pivot_valid) {  // a box pivoting on the palm carries the tips round the corner
+        const haptex_pose2 T0 = kin::tip_pose_W(finger);
+        const double cs = std::cos(sign * a), sn = std::sin(sign * a);
+        const double rx = T0.x_m - in.p_W_palm_pivot.x, ry = T0.y_m - in.p_W_palm_pivot.y;
+        const haptex_pose2 T{in.p_W_palm_pivot.x + cs * rx - sn * ry, in.p_W_palm_pivot.y + sn * rx + cs * ry,
+                             T0.theta_rad + sign * a};
+        const IkSolution ik = solve_tip_pose(finger, T);
+        ok = ik.ok && ik.margin_rad >= kPlanMinMargin_rad;
+        continue;
+      }
       const haptex_pose2 T = rolling_tip_pose(finger, kin::tip_pose_W(finger), c, R, sign * a);
       const IkSolution ik = solve_tip_pose(finger, T);
       // the contact rolls along the pad: keep it inside the pad (the model centre stays put)
@@ -149,9 +214,18 @@ inline void plan_moving(const haptex_planner_input& in, double speed_m_s,
   for (int i = 1; i <= steps; ++i) {
     const double s = static_cast<double>(i) / steps;
     const double a = a0 + s * (a1 - a0);
-    const haptex_pose2 T = contact_tip_pose(finger, c, R, a + th0, theta_at(s, a + th0));
-    const IkSolution ik = solve_tip_pose(finger, T);
-    if (!ik.ok || ik.margin_rad < kPlanMinMargin_rad || std::abs(pad_fraction(finger, T, c, R)) > 0.9) break;
+    bool ok;
+    if (is_box(in.object)) {  // on the box's faces, round its corners
+      const ModelSurfacePoint sp = model_surface_at(in.object, a);
+      const haptex_pose2 T = surface_tip_pose(finger, sp, theta_at(s, a + th0));
+      const IkSolution ik = solve_tip_pose(finger, T);
+      ok = ik.ok && ik.margin_rad >= kPlanMinMargin_rad && std::abs(pad_fraction_at(finger, T, sp.p_W)) <= 0.9;
+    } else {
+      const haptex_pose2 T = contact_tip_pose(finger, c, R, a + th0, theta_at(s, a + th0));
+      const IkSolution ik = solve_tip_pose(finger, T);
+      ok = ik.ok && ik.margin_rad >= kPlanMinMargin_rad && std::abs(pad_fraction(finger, T, c, R)) <= 0.9;
+    }
+    if (!ok) break;
     best = a;
   }
   // at least a small step toward the goal: the measured workspace limit ends the phase (a goal
@@ -161,6 +235,9 @@ inline void plan_moving(const haptex_planner_input& in, double speed_m_s,
   out.tip_theta_start_W_rad = kin::tip_pose_W(finger).theta_rad;
   const double sf = a1 != a0 ? (best - a0) / (a1 - a0) : 1.0;
   out.tip_theta_final_W_rad = theta_at(sf, best + th0);
+  // a flat pad on a box's face lies flush on it: its angle is the face's, not the rule's
+  if (is_box(in.object) && !(finger.tip_shape == HAPTEX_TIP_ROUND && finger.tip_radius_m > 0))
+    out.tip_theta_final_W_rad = surface_tip_pose(finger, model_surface_at(in.object, best), 0.0).theta_rad;
   out.contact_speed_m_s = speed_m_s;
 }
 

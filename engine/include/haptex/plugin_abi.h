@@ -26,7 +26,7 @@
 extern "C" {
 #endif
 
-#define HAPTEX_PLUGIN_ABI_VERSION 4u
+#define HAPTEX_PLUGIN_ABI_VERSION 5u
 #define HAPTEX_PLUGIN_ENTRY_SYMBOL "haptex_plugin_entry"
 
 #define HAPTEX_NUM_FINGERS 2
@@ -179,7 +179,13 @@ typedef struct haptex_object_estimate {
   double radius_m;       /* the model's radius */
   double mass_kg;        /* the model's mass (for gravity compensation); 0 if unknown */
   int32_t valid;         /* 1 when at least one contact placed the centre this tick */
-  int32_t reserved;
+  /* 1 when X_WO.theta_rad and V_WO.omega_rad_s are measured from the contacts (a box model,
+   * whose faces show its orientation); 0 for a circle, whose orientation is only integrated from
+   * the holding fingers' motion. */
+  int32_t orientation_measured;
+  /* A box model's half size along its own x and y axes (X_WO.theta_rad is its orientation); 0, 0
+   * for a circle of radius_m. */
+  haptex_vec2 box_half_extents_m;
 } haptex_object_estimate;
 
 typedef enum haptex_task_phase {
@@ -228,6 +234,13 @@ typedef struct haptex_task {
   int32_t tip_in_contact[HAPTEX_NUM_FINGERS];
   haptex_vec2 p_WC_tip[HAPTEX_NUM_FINGERS];
   haptex_vec2 n_C_W_tip[HAPTEX_NUM_FINGERS];
+  /* A box model resting on the palm (object.orientation_measured): the corner it stands on, in W
+   * (in phase 1 the one it pivots about, fixed for the phase; in phases 2 and 3 the lowest one
+   * now), and whether the box is tilted onto it (0: it lies on a face, and the palm's support is
+   * below the centre). palm_pivot_valid is 0 for a circle model. */
+  haptex_vec2 p_W_palm_pivot;
+  int32_t palm_pivot_valid;
+  int32_t palm_pivot_tilted;
 } haptex_task;
 
 /* Controller: world view in, joint torques out. `task` is NULL in plain trials (holding), and
@@ -258,6 +271,11 @@ typedef struct haptex_planner_input {
   double start_contact_angle_O_rad;
   double goal_contact_angle_O_rad;
   double max_object_rotation_rad; /* phase 1: at most this much rotation (magnitude) */
+  /* Phase 1 with a box model on the palm: the corner it will pivot about (W); the fingertips are
+   * carried round it with the faces they touch instead of rolling. palm_pivot_valid 0: a circle. */
+  haptex_vec2 p_W_palm_pivot;
+  int32_t palm_pivot_valid;
+  int32_t reserved2;
 } haptex_planner_input;
 
 typedef struct haptex_planner_output {

@@ -232,6 +232,7 @@ template <class V>
 void visit_fields(V& v, PlannerObjectModel& s) {
   v("shape", s.shape);
   v("radius_m", s.radius_m);
+  v("size_m", s.size_m);
   v("mass_kg", s.mass_kg);
 }
 

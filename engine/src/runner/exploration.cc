@@ -7,6 +7,7 @@
 #include "grasp/grasp_stability.h"
 #include "objects/objects.h"
 #include "phase/phase_machine.h"
+#include "runner/box_tracker.h"
 #include "runner/object_model.h"
 #include "runner/output_files.h"
 #include "runner/run_stats.h"
@@ -273,6 +274,9 @@ class Coverage {
   std::array<std::vector<char>, 2> bins_;
 };
 
+// A box model counts as standing on a corner (not lying on a face) beyond this tilt.
+constexpr double kBoxTilted_rad = 1.0 * kPi / 180.0;
+
 PhaseMachineConfig phase_config(const ExplorationConfig& e) {
   PhaseMachineConfig c;
   c.direction = e.direction == ExplorationDirection::clockwise ? RotationDirection::clockwise
@@ -291,8 +295,13 @@ PhaseMachineConfig phase_config(const ExplorationConfig& e) {
 class Explorer {
  public:
   Explorer(const ExperimentConfig& config, const haptex_world_view& view)
-      : e_(config.exploration), view_(view), palm_enabled_(config.scene.hand.palm.enabled) {
-    R_ = e_.object_model.radius_m;
+      : e_(config.exploration),
+        view_(view),
+        palm_enabled_(config.scene.hand.palm.enabled),
+        box_(config.exploration.object_model.shape == ObjectShape::box),
+        half_{0.5 * config.exploration.object_model.size_m.x, 0.5 * config.exploration.object_model.size_m.y},
+        tracker_(BoxTrackerConfig{half_}) {
+    R_ = box_ ? std::min(half_.x, half_.y) : e_.object_model.radius_m;
     mass_ = e_.object_model.mass_kg > 0 ? e_.object_model.mass_kg : view.object_mass_kg;
     rotation_sign_ = e_.direction == ExplorationDirection::clockwise ? -1.0 : 1.0;
   }
@@ -362,6 +371,53 @@ class Explorer {
     const double omega = n_omega ? omega_sum / n_omega : 0.0;
     omega_est_ = 0.8 * omega_est_ + 0.2 * omega;
     theta_est_ += omega_est_ * h;
+    if (box_) track_box(h);
+  }
+
+  // A box model: its pose, orientation included, from every point where the hand touches the
+  // object this tick (box_tracker.h), in place of the circle's estimate above. The first touch
+  // starts it at the circle estimate's centre and orientation 0 (the model's sides along W).
+  void track_box(double h) {
+    std::array<Vec2, BoxTracker::kMaxPoints> points, normals;
+    int n = 0;
+    for (int i = 0; i < view_.num_contacts && n < BoxTracker::kMaxPoints; ++i) {
+      const haptex_contact& c = view_.contacts[i];
+      const bool object_is_a = c.body_a.kind == HAPTEX_BODY_OBJECT;
+      if (!object_is_a && c.body_b.kind != HAPTEX_BODY_OBJECT) continue;
+      if (c.normal_force_N <= 0.0 && c.penetration_m <= 0.0) continue;  // speculative, unloaded
+      const haptex_body_ref& other = object_is_a ? c.body_b : c.body_a;
+      if (other.kind != HAPTEX_BODY_FINGER_LINK && other.kind != HAPTEX_BODY_PALM) continue;
+      // n_W points from b into a: into the object when it is a
+      normals[static_cast<size_t>(n)] = scale(to_vec(c.n_W), object_is_a ? -1.0 : 1.0);
+      points[static_cast<size_t>(n++)] = to_vec(object_is_a ? c.p_W_on_a : c.p_W_on_b);
+    }
+    if (!tracker_started_) {
+      if (n == 0 || !has_centre_) return;
+      tracker_.reset(c_, 0.0);
+      tracker_started_ = true;
+      box_c_ = c_;
+      box_theta_ = 0.0;
+    }
+    tracker_.update(points.data(), normals.data(), n);
+    if (getenv("HAPTEX_DEBUG_BOX") && std::abs(view_.time_s - 1.0) < 0.0005) {
+      for (int i = 0; i < n; ++i) {
+        const Vec2 tc{view_.X_WO.x_m, view_.X_WO.y_m};
+        std::fprintf(stderr, "pt %d (%.2f, %.2f) d_est %.3f mm d_true %.3f mm\n", i, points[i].x * 1e3, points[i].y * 1e3,
+                     1e3 * BoxTracker::signed_distance_m(points[i], tracker_.centre_W_m(), tracker_.theta_W_rad(), half_),
+                     1e3 * BoxTracker::signed_distance_m(points[i], tc, view_.X_WO.theta_rad, half_));
+      }
+    }
+    const Vec2 c = tracker_.centre_W_m();
+    const double theta = tracker_.theta_W_rad();
+    v_box_ = add(scale(v_box_, 0.9), scale(scale(sub(c, box_c_), 1.0 / h), 0.1));  // low-pass
+    omega_box_ = 0.8 * omega_box_ + 0.2 * (theta - box_theta_) / h;
+    box_c_ = c;
+    box_theta_ = theta;
+    c_ = c;
+    v_c_ = v_box_;
+    theta_est_ = theta;
+    omega_est_ = omega_box_;
+    estimate_valid_ = true;
   }
 
   haptex_object_estimate estimate() const {
@@ -371,6 +427,8 @@ class Explorer {
     o.radius_m = R_;
     o.mass_kg = mass_;
     o.valid = estimate_valid_ ? 1 : 0;
+    o.orientation_measured = box_ && tracker_started_ ? 1 : 0;
+    o.box_half_extents_m = box_ ? to_c(half_) : haptex_vec2{0.0, 0.0};
     return o;
   }
 
@@ -434,8 +492,13 @@ class Explorer {
                            : scale(n_out_[mover], -e_.normal_force_N);
       at = p_WC_[mover];
     }
-    return margin_of(std::span<const GraspContact>(cs, static_cast<size_t>(n)), push, at,
-                     &margin_warm_[static_cast<size_t>(phase)]);
+    const std::span<const GraspContact> grasp(cs, static_cast<size_t>(n));
+    const double with_push = margin_of(grasp, push, at, &margin_warm_[static_cast<size_t>(phase)]);
+    // A box's holder and palm must hold it by themselves: the moving finger's push can have a
+    // moment about the corner the box stands on that keeps it up, but the finger moves on (a
+    // circle's push, along a normal through its centre, holds nothing up).
+    if (box_) return std::min(with_push, margin_of(grasp, Vec2{}, c_));
+    return with_push;
   }
 
   // The holding grasp's margin at the end of the planned motion, on the model: in phase 1 both
@@ -484,8 +547,32 @@ class Explorer {
     }
     return dot(sub(p_WC_[f], Vec2{X_WT.x_m, X_WT.y_m}), y_T) / finger.tip_half_width_m;
   }
+  // A flat pad lying flush on a box's face: its contact points span at least half the pad's
+  // width. Its contact is the whole pad, never "at its edge" (where the force-weighted point may
+  // wander as the load shifts between the ends).
+  bool pad_flush_on_box(int f) const {
+    const haptex_finger_state& finger = view_.fingers[f];
+    if (!box_ || finger.tip_shape == HAPTEX_TIP_ROUND) return false;
+    const haptex_pose2 X_WT = kin::tip_pose_W(finger);
+    const Vec2 y_T{-std::sin(X_WT.theta_rad), std::cos(X_WT.theta_rad)};
+    double lo = kInf, hi = -kInf;
+    for (int i = 0; i < view_.num_contacts; ++i) {
+      const haptex_contact& c = view_.contacts[i];
+      const bool object_is_a = c.body_a.kind == HAPTEX_BODY_OBJECT;
+      const haptex_body_ref& other = object_is_a ? c.body_b : c.body_a;
+      if ((!object_is_a && c.body_b.kind != HAPTEX_BODY_OBJECT) || other.kind != HAPTEX_BODY_FINGER_LINK ||
+          other.finger != f || other.link != HAPTEX_JOINTS_PER_FINGER - 1)
+        continue;
+      if (c.normal_force_N <= 0.0 && c.penetration_m <= 0.0) continue;
+      const Vec2 p = to_vec(c.body_a.kind == HAPTEX_BODY_OBJECT ? c.p_W_on_a : c.p_W_on_b);
+      const double y = dot(sub(p, Vec2{X_WT.x_m, X_WT.y_m}), y_T);
+      lo = std::min(lo, y);
+      hi = std::max(hi, y);
+    }
+    return hi - lo >= finger.tip_half_width_m;
+  }
   bool contact_at_pad_edge(int f) const {
-    if (!in_contact_[f]) return false;
+    if (!in_contact_[f] || pad_flush_on_box(f)) return false;
     const haptex_finger_state& finger = view_.fingers[f];
     const haptex_pose2 X_WT = kin::tip_pose_W(finger);
     const Vec2 y_T{-std::sin(X_WT.theta_rad), std::cos(X_WT.theta_rad)};
@@ -508,6 +595,12 @@ class Explorer {
   const ExplorationConfig& e_;
   const haptex_world_view& view_;
   bool palm_enabled_;
+  bool box_ = false;   // the planner's model is a box: its pose comes from track_box()
+  Vec2 half_{};        // the box's half size
+  BoxTracker tracker_;
+  bool tracker_started_ = false;
+  Vec2 box_c_{}, v_box_{};
+  double box_theta_ = 0.0, omega_box_ = 0.0;
   double R_ = 0.02, mass_ = 0.0, rotation_sign_ = -1.0;
   Sensed sensed_{};
   std::array<double, 2> since_touch_s_{kInf, kInf};
@@ -680,6 +773,7 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
   haptex_planner_output plan{};
   double phase_start_theta_est = 0.0;
   Vec2 phase_start_centre{};
+  Vec2 pivot_W{}, pivot_centre_W{};  // box model, phase 1 on the palm: the corner it turns about
   double move_start_angle_O = 0.0, move_duration_s = 0.0, move_pad_offset_m = 0.0;
   std::array<double, 2> margin_at_phase_start{kInf, kInf};
   std::array<double, 2> ws_min_in_phase{kInf, kInf};
@@ -909,7 +1003,12 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
       // (the centre stays the runner's, whose radius is the initial model's: feeding the
       // estimate into it as well measured worse on the square)
       const PlannerModel learned = object_model.model_for_planner();
-      if (ex.plan_with_estimate && learned.from_data) pin.object.radius_m = learned.radius_m;
+      if (ex.plan_with_estimate && learned.from_data && !x.box_) pin.object.radius_m = learned.radius_m;
+      if (x.box_ && x.tracker_started_ && out.phase == ExplorationPhase::phase1 && out.roles.palm_contact) {
+        pin.p_W_palm_pivot = to_c(BoxTracker::lowest_corner_W(
+            x.c_, x.theta_est_, x.half_, ex.direction == ExplorationDirection::clockwise ? 1.0 : -1.0));
+        pin.palm_pivot_valid = 1;
+      }
       plan = haptex_planner_output{};
       plan.region = HAPTEX_PLANNER_NO_REGION;
       const std::string perr = planner.step(&pin, &plan);
@@ -937,7 +1036,11 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
       phase_start_theta_est = x.theta_est_;
       phase_start_centre = x.c_;
       // with the palm holding, the object is meant to rest on it (phase 1 may have lifted it)
-      if (out.roles.palm_holds) phase_start_centre.y = std::min(phase_start_centre.y, view.palm_top_y_m + x.R_);
+      const double resting_height_m = x.box_ ? BoxTracker::support_height_m(x.theta_est_, x.half_) : x.R_;
+      if (out.roles.palm_holds) phase_start_centre.y = std::min(phase_start_centre.y, view.palm_top_y_m + resting_height_m);
+      // a box turned on the palm pivots about its lowest corner on the side it turns to
+      pivot_W = BoxTracker::lowest_corner_W(x.c_, x.theta_est_, x.half_, ex.direction == ExplorationDirection::clockwise ? 1.0 : -1.0);
+      pivot_centre_W = x.c_;
       if (out.roles.moving_finger >= 0) {
         move_start_angle_O = pin.start_contact_angle_O_rad;
         const int mf = out.roles.moving_finger;
@@ -979,6 +1082,17 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
     task.time_in_phase_s = out.time_in_phase_s;
     task.object = x.estimate();
     fill_task_contacts(task, x.in_contact_, x.p_WC_, x.n_out_);
+    task.palm_pivot_valid = 0;
+    task.palm_pivot_tilted = 0;
+    if (x.box_ && x.tracker_started_ && (out.roles.palm_holds || out.roles.palm_contact)) {
+      const double side = ex.direction == ExplorationDirection::clockwise ? 1.0 : -1.0;
+      const Vec2 corner = out.phase == ExplorationPhase::phase1
+                              ? pivot_W
+                              : BoxTracker::lowest_corner_W(x.c_, x.theta_est_, x.half_, side);
+      task.p_W_palm_pivot = to_c(corner);
+      task.palm_pivot_valid = 1;
+      task.palm_pivot_tilted = std::abs(BoxTracker::tilt_from_face_rad(x.theta_est_)) > kBoxTilted_rad ? 1 : 0;
+    }
     task.internal_force_N = ex.internal_force_N;
     task.hold_force_N = ex.hold_force_N;
     task.normal_force_N = ex.normal_force_N;
@@ -989,6 +1103,15 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
       const double sign = plan.object_rotation_rad < 0 ? -1.0 : 1.0;
       const bool moving = turned < std::abs(plan.object_rotation_rad);
       task.X_WO_target = {home_centre.x, home_centre.y, phase_start_theta_est + sign * turned};
+      if (x.box_ && task.palm_contact) {  // the centre turns about the pivot corner on the palm
+        const double a = sign * turned, cs = std::cos(a), sn = std::sin(a);
+        const Vec2 r = sub(pivot_centre_W, pivot_W);
+        task.X_WO_target.x_m = pivot_W.x + cs * r.x - sn * r.y;
+        task.X_WO_target.y_m = pivot_W.y + sn * r.x + cs * r.y;
+      } else if (x.box_) {  // turned in the air about its centre: lifted as its lowest corner drops
+        task.X_WO_target.y_m += BoxTracker::support_height_m(task.X_WO_target.theta_rad, x.half_) -
+                                BoxTracker::support_height_m(phase_start_theta_est, x.half_);
+      }
       task.V_WO_target = {0.0, 0.0, moving && t_move > 0 ? sign * rate : 0.0};
     } else {
       const double s = move_duration_s > 0 ? std::clamp(t_move / move_duration_s, 0.0, 1.0) : 1.0;
@@ -999,6 +1122,12 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
       task.contact_angle_O_rad = angle_O;
       task.p_WC_target = to_c(add(phase_start_centre, scale(n, x.R_)));
       task.n_C_W_target = to_c(n);
+      if (x.box_) {  // on the box's boundary, where the ray at angle_O leaves it, with that face's normal
+        const BoxTracker::BoundaryPoint b = BoxTracker::boundary_at_angle(angle_O, x.half_);
+        const double cs = std::cos(phase_start_theta_est), sn = std::sin(phase_start_theta_est);
+        task.p_WC_target = to_c(add(phase_start_centre, Vec2{cs * b.p.x - sn * b.p.y, sn * b.p.x + cs * b.p.y}));
+        task.n_C_W_target = to_c(Vec2{cs * b.n.x - sn * b.n.y, sn * b.n.x + cs * b.n.y});
+      }
       task.pad_offset_m = (1.0 - s) * move_pad_offset_m;
       task.tip_theta_W_target_rad = plan.tip_theta_start_W_rad + s * (plan.tip_theta_final_W_rad - plan.tip_theta_start_W_rad);
       task.X_WO_target = {phase_start_centre.x, phase_start_centre.y, phase_start_theta_est};

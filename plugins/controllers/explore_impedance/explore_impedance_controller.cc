@@ -138,7 +138,14 @@ class ExploreImpedanceController : public haptex::plugin::Controller {
     // the phase is planned with (exact finger kinematics; no integration of noisy rates)
     double V_tip[2][3];
     for (int f = 0; f < 2; ++f) tip_twist(view.fingers[f], V_tip[f]);
-    const ex::RollingTurn turn = ex::rolling_turn_since_latch(view, latch_, task, V_tip);
+    ex::RollingTurn turn = ex::rolling_turn_since_latch(view, latch_, task, V_tip);
+    // a model whose orientation the contacts show (a box): its measured turn, not the rolling one
+    // (a flat face does not roll on a flat pad)
+    const bool measured = o.orientation_measured != 0;
+    if (measured) {
+      turn.dtheta_rad = ex::wrap_pi(o.X_WO.theta_rad - latch_.theta_O0_rad);
+      turn.omega_rad_s = o.V_WO.omega_rad_s;
+    }
     const double dtheta_target = task.X_WO_target.theta_rad - latch_.theta_O0_rad;
     w_O.tau_Nm = k_otheta_ * (dtheta_target - turn.dtheta_rad) +
                  d_otheta_ * (task.V_WO_target.omega_rad_s - turn.omega_rad_s);
@@ -155,8 +162,21 @@ class ExploreImpedanceController : public haptex::plugin::Controller {
         p[f] = {c.x - o.radius_m * n_in[f].x, c.y - o.radius_m * n_in[f].y};
       }
     }
+    // A box on the palm turns about the corner it stands on: the palm holds that corner (its
+    // reaction has no moment about it), so the fingers apply only the torque about the corner,
+    // against gravity's, and a push that keeps the corner loaded; no centre impedance (the corner
+    // fixes where the centre goes).
+    haptex_vec2 reference = c;
+    if (task.palm_pivot_valid && task.palm_contact && !acquiring) {
+      reference = task.p_W_palm_pivot;
+      const double gx = view.gravity_W_m_s2.x, gy = view.gravity_W_m_s2.y;
+      const double rx = c.x - reference.x, ry = c.y - reference.y;
+      const double tau_gravity = o.mass_kg * (rx * gy - ry * gx);
+      w_O.f_W_N = {0.0, -palm_press_N_};
+      w_O.tau_Nm -= tau_gravity;
+    }
     const ex::TwoContactForces forces = ex::distribute_two_contact_wrench(
-        c, w_O, p, n_in, task.internal_force_N, cone_use_ * mu_, max_squeeze_N_);
+        reference, w_O, p, n_in, task.internal_force_N, cone_use_ * mu_, max_squeeze_N_);
     channels_.values[4] = forces.squeeze_N;
     channels_.values[5] = w_O.tau_Nm;
 
@@ -178,8 +198,11 @@ class ExploreImpedanceController : public haptex::plugin::Controller {
       }
       // the contact force acts at p, the Jacobian is the tip's: add its moment about the tip point
       const double m_contact = (p[f].x - X_WT.x_m) * f_C.y - (p[f].y - X_WT.y_m) * f_C.x;
-      // pure rolling as planned: the tip keeps the orientation it had when the phase began
-      const double m_orient = k_r_ * ex::wrap_pi(latch_.X_WT0[f].theta_rad - X_WT.theta_rad) - d_r_ * V[2];
+      // pure rolling as planned: the tip keeps the orientation it had when the phase began; on a
+      // model with measured orientation (a box) the tips turn with the faces they touch instead (a
+      // flat pad cannot roll on a face, and a round one would roll off its arc)
+      const double follow_rad = measured ? turn.dtheta_rad : 0.0;
+      const double m_orient = k_r_ * ex::wrap_pi(latch_.X_WT0[f].theta_rad + follow_rad - X_WT.theta_rad) - d_r_ * V[2];
       wrench[f][0] = f_C.x;
       wrench[f][1] = f_C.y;
       wrench[f][2] = m_contact + m_orient;
@@ -222,21 +245,37 @@ class ExploreImpedanceController : public haptex::plugin::Controller {
         // without turning it (toward the model centre when the palm does not hold); its part
         // across the object's normal balances most of the moving finger's push.
         double px = nx, py = ny;
+        double perp_N = 0.0;  // across the chord, for a box standing on a corner (below)
         if (task->palm_holds && task->tip_in_contact[f]) {
-          const double cx = task->object.X_WO.x_m - task->p_WC_tip[f].x;
-          const double cy = view.palm_top_y_m - task->p_WC_tip[f].y;
+          // the palm's support: below the model centre, or the corner a box stands on
+          const bool corner = task->palm_pivot_valid && task->palm_pivot_tilted;
+          const haptex_vec2 support = corner ? task->p_W_palm_pivot
+                                             : haptex_vec2{task->object.X_WO.x_m, view.palm_top_y_m};
+          const double cx = support.x - task->p_WC_tip[f].x;
+          const double cy = support.y - task->p_WC_tip[f].y;
           const double d = std::hypot(cx, cy);
           if (d > 1e-6) {
             px = cx / d;
             py = cy / d;
+            // A box on its corner falls back onto its face unless the holder balances gravity's
+            // moment about that corner (a push along the chord has none): the force across the
+            // chord that does, tau_g / |chord| along z x chord.
+            // The moving finger's push (measured at its pad) turns it about that corner too.
+            if (corner) {
+              const double rx = task->object.X_WO.x_m - support.x, ry = task->object.X_WO.y_m - support.y;
+              const double tau_gravity =
+                  task->object.mass_kg * (rx * view.gravity_W_m_s2.y - ry * view.gravity_W_m_s2.x);
+              const double tau_push = task->moving_finger >= 0 ? pad_moment_about(view, task->moving_finger, support) : 0.0;
+              perp_N = (tau_gravity + tau_push) / d;
+            }
           }
         }
         // Along the surface normal the tip is force-controlled (it follows the object when the
         // moving finger pushes it about); along the surface tangent it is a stiff spring at its
         // phase-start pose, taking the moving finger's drag as friction.
         const double spring = std::clamp(k_hold_ * (ex_m * tx + ey_m * ty), -max_hold_spring_N_, max_hold_spring_N_);
-        fx = target.press_N * px + spring * tx - d_ * V[0];
-        fy = target.press_N * py + spring * ty - d_ * V[1];
+        fx = target.press_N * px - perp_N * py + spring * tx - d_ * V[0];
+        fy = target.press_N * py + perp_N * px + spring * ty - d_ * V[1];
       } else {
         // tangential stiffness only: the normal direction is force-controlled
         const double e_t = ex_m * tx + ey_m * ty;
@@ -257,6 +296,23 @@ class ExploreImpedanceController : public haptex::plugin::Controller {
     channels_.values[4] = 0.0;
     channels_.values[5] = 0.0;
     for (int f = 0; f < 2; ++f) channels_.values[6 + f] = hop_[f].active ? 1.0 : 0.0;
+  }
+
+  // Moment about `point` (N m, +z) of the forces finger f's pad applies to the object now.
+  static double pad_moment_about(const haptex_world_view& view, int f, haptex_vec2 point) {
+    double tau = 0.0;
+    for (int i = 0; i < view.num_contacts; ++i) {
+      const haptex_contact& c = view.contacts[i];
+      if (!ex::is_pad_contact(c, f)) continue;
+      const bool object_is_a = c.body_a.kind == HAPTEX_BODY_OBJECT;
+      const double sign = object_is_a ? 1.0 : -1.0;  // n_W points from b into a
+      const double nx = c.n_W.x, ny = c.n_W.y, tx = -ny, ty = nx;
+      const double fx = sign * (c.normal_force_N * nx + c.tangential_force_N * tx);
+      const double fy = sign * (c.normal_force_N * ny + c.tangential_force_N * ty);
+      const haptex_vec2 p = object_is_a ? c.p_W_on_a : c.p_W_on_b;
+      tau += (p.x - point.x) * fy - (p.y - point.y) * fx;
+    }
+    return tau;
   }
 
   // Feature crossing. A fingertip pressed along the model's normal cannot slide over a ridge

@@ -533,9 +533,13 @@ TEST(ExplorationSection, UnknownKeysAndRangesAreLocated) {
                           "clockwise, counter_clockwise"));
   EXPECT_THAT(problems("seed: 1\nexploration:\n  stop_margin_deg: 12\n"),
               ElementsAre(HasSubstr("exploration.start_margin_deg: 10 (default) is out of range; allowed (12, 90] deg")));
-  EXPECT_THAT(problems("seed: 1\nexploration: {object_model: {shape: box}, normal_force_N: 0}\n"),
-              ElementsAre(HasSubstr("exploration.object_model.shape: 'box' is not a planner model; allowed: sphere, disc"),
+  EXPECT_THAT(problems("seed: 1\nexploration: {object_model: {shape: bar}, normal_force_N: 0}\n"),
+              ElementsAre(HasSubstr("exploration.object_model.shape: 'bar' is not a planner model; allowed: sphere, disc, box"),
                           HasSubstr("exploration.normal_force_N: 0 is out of range; allowed (0, 5] N")));
+  // a box model needs a positive size (its pose is tracked from the contacts on its faces)
+  EXPECT_THAT(problems("seed: 1\nexploration: {object_model: {shape: box, size_m: [0, 0.04]}}\n"),
+              ElementsAre(HasSubstr("exploration.object_model.size_m[0]: 0 is out of range; allowed (0, 0.4] m")));
+  EXPECT_TRUE(problems("seed: 1\nexploration: {object_model: {shape: box, size_m: [0.04, 0.03]}}\n").empty());
   EXPECT_THAT(problems("seed: 1\n", {"exploration.planner.colour=red"}),
               ElementsAre(HasSubstr("exploration.planner.colour: unknown key; allowed keys: plugin, params")));
 }

@@ -1,0 +1,148 @@
+#include "runner/box_tracker.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace haptex {
+
+void BoxTracker::reset(Vec2 centre_W_m, double theta_W_rad) {
+  centre_ = centre_W_m;
+  theta_ = theta_W_rad;
+  rms_m_ = 0.0;
+}
+
+double BoxTracker::signed_distance_m(Vec2 p_W, Vec2 c_W, double theta_rad, Vec2 h, Vec2* gradient_W) {
+  const double cs = std::cos(theta_rad), sn = std::sin(theta_rad);
+  const double dx = p_W.x - c_W.x, dy = p_W.y - c_W.y;
+  // the point in the rectangle's frame
+  const double qx = cs * dx + sn * dy, qy = -sn * dx + cs * dy;
+  const double ex = std::abs(qx) - h.x, ey = std::abs(qy) - h.y;
+  double d, gx, gy;  // distance and gradient in the rectangle's frame
+  if (ex > 0.0 || ey > 0.0) {  // outside: distance to the nearest boundary point
+    const double ox = std::max(ex, 0.0), oy = std::max(ey, 0.0);
+    d = std::hypot(ox, oy);
+    gx = d > 0.0 ? std::copysign(ox / d, qx) : 0.0;
+    gy = d > 0.0 ? std::copysign(oy / d, qy) : 0.0;
+  } else if (ex > ey) {  // inside, nearest the x faces
+    d = ex;
+    gx = std::copysign(1.0, qx);
+    gy = 0.0;
+  } else {
+    d = ey;
+    gx = 0.0;
+    gy = std::copysign(1.0, qy);
+  }
+  if (gradient_W) *gradient_W = {cs * gx - sn * gy, sn * gx + cs * gy};
+  return d;
+}
+
+Vec2 BoxTracker::lowest_corner_W(Vec2 c_W, double theta_rad, Vec2 h, double side) {
+  const double cs = std::cos(theta_rad), sn = std::sin(theta_rad);
+  std::array<Vec2, 4> v;
+  double lowest = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 4; ++k) {
+    const double x = (k & 1) ? h.x : -h.x, y = (k & 2) ? h.y : -h.y;
+    v[static_cast<size_t>(k)] = {c_W.x + cs * x - sn * y, c_W.y + sn * x + cs * y};
+    lowest = std::min(lowest, v[static_cast<size_t>(k)].y);
+  }
+  // of the corners within kLevel_m of the lowest, the one furthest toward `side`
+  constexpr double kLevel_m = 1e-3;
+  Vec2 best{};
+  bool have = false;
+  for (const Vec2& p : v)
+    if (p.y <= lowest + kLevel_m && (!have || side * (p.x - best.x) > 0.0)) {
+      best = p;
+      have = true;
+    }
+  return best;
+}
+
+double BoxTracker::support_height_m(double theta_rad, Vec2 h) {
+  return h.x * std::abs(std::sin(theta_rad)) + h.y * std::abs(std::cos(theta_rad));
+}
+
+BoxTracker::BoundaryPoint BoxTracker::boundary_at_angle(double angle_rad, Vec2 h) {
+  const double dx = std::cos(angle_rad), dy = std::sin(angle_rad);
+  const double tx = std::abs(dx) > 1e-12 ? h.x / std::abs(dx) : std::numeric_limits<double>::infinity();
+  const double ty = std::abs(dy) > 1e-12 ? h.y / std::abs(dy) : std::numeric_limits<double>::infinity();
+  BoundaryPoint b;
+  if (tx <= ty) {
+    b.p = {tx * dx, tx * dy};
+    b.n = {std::copysign(1.0, dx), 0.0};
+  } else {
+    b.p = {ty * dx, ty * dy};
+    b.n = {0.0, std::copysign(1.0, dy)};
+  }
+  return b;
+}
+
+double BoxTracker::tilt_from_face_rad(double theta_rad) {
+  return std::remainder(theta_rad, 0.5 * 3.14159265358979323846);
+}
+
+double BoxTracker::support_m(Vec2 n, double theta_rad, Vec2 h, double* d_dtheta) {
+  const double cs = std::cos(theta_rad), sn = std::sin(theta_rad);
+  const double nu = n.x * cs + n.y * sn;   // along the rectangle's x axis u
+  const double nv = -n.x * sn + n.y * cs;  // along its y axis v
+  // du/dtheta = v, dv/dtheta = -u
+  if (d_dtheta) *d_dtheta = h.x * std::copysign(1.0, nu) * nv - h.y * std::copysign(1.0, nv) * nu;
+  return h.x * std::abs(nu) + h.y * std::abs(nv);
+}
+
+bool BoxTracker::update(const Vec2* points_W_m, const Vec2* normals_out_W, int n) {
+  n = std::min(n, kMaxPoints);
+  if (n <= 0) return false;
+  const Vec2 c0 = centre_;
+  const double theta0 = theta_;
+  const Vec2 h = config_.half_extents_m;
+  double sum_sq = 0.0;
+  for (int it = 0; it < config_.iterations; ++it) {
+    Eigen::Matrix3d JtJ = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d Jtr = Eigen::Vector3d::Zero();
+    sum_sq = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const Vec2 p = points_W_m[i];
+      Vec2 g{};
+      const double d = signed_distance_m(p, centre_, theta_, h, &g);
+      sum_sq += d * d;
+      // d depends on the pose through q = R(-theta) (p - c): dd/dc = -g_W; dd/dtheta = g_W . (z x (p - c))
+      // with the sign of a rotation of the rectangle: turning it by +dtheta moves the point by
+      // -dtheta about c in the rectangle's frame
+      const double rx = p.x - centre_.x, ry = p.y - centre_.y;
+      const Eigen::Vector3d J(-g.x, -g.y, -(g.x * -ry + g.y * rx));
+      const double w = std::abs(d) <= config_.huber_m ? 1.0 : config_.huber_m / std::abs(d);
+      JtJ += w * J * J.transpose();
+      Jtr += w * J * d;
+      // the contact's tangent line supports the rectangle: n . (p - c) = support(n)
+      const Vec2 nrm = normals_out_W[i];
+      double ds_dtheta = 0.0;
+      const double s = (nrm.x * rx + nrm.y * ry) - support_m(nrm, theta_, h, &ds_dtheta);
+      const Eigen::Vector3d Js(-nrm.x, -nrm.y, -ds_dtheta);
+      const double ws = std::abs(s) <= config_.huber_m ? 1.0 : config_.huber_m / std::abs(s);
+      JtJ += ws * Js * Js.transpose();
+      Jtr += ws * Js * s;
+      sum_sq += s * s;
+    }
+    // prior toward the previous pose
+    const double wp = config_.prior_position_weight, wa = config_.prior_angle_weight_m;
+    JtJ(0, 0) += wp * wp;
+    JtJ(1, 1) += wp * wp;
+    JtJ(2, 2) += wa * wa;
+    Jtr(0) += wp * wp * (centre_.x - c0.x);
+    Jtr(1) += wp * wp * (centre_.y - c0.y);
+    Jtr(2) += wa * wa * (theta_ - theta0);
+    const Eigen::Vector3d step = -JtJ.ldlt().solve(Jtr);
+    if (!step.allFinite()) break;
+    centre_.x += step(0);
+    centre_.y += step(1);
+    theta_ += step(2);
+    if (step.head<2>().norm() < 1e-9 && std::abs(step(2)) < 1e-9) break;
+  }
+  rms_m_ = std::sqrt(sum_sq / (2 * n));
+  return true;
+}
+
+}  // namespace haptex
