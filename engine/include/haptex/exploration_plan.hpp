@@ -69,23 +69,29 @@ inline haptex_pose2 rolling_tip_pose(const haptex_finger_state& finger, const ha
   return {T0.x_m - R * dtheta * std::sin(phi), T0.y_m + R * dtheta * std::cos(phi), T0.theta_rad};
 }
 
-// Where on its pad a tip at X_WT touches the model (centre c, radius R): the offset along the
-// pad's y axis as a fraction of the pad's half width (|x| > 1 is off the pad).
-inline double pad_fraction(const haptex_finger_state& finger, const haptex_pose2& X_WT, haptex_vec2 c,
-                           double R) {
-  (void)R;
+// Where on its pad a tip at X_WT touches the surface point p_W: the offset along the pad's y axis
+// as a fraction of the half width (a round pad: the arc angle toward p_W over the arc's half angle).
+inline double pad_fraction_at(const haptex_finger_state& finger, const haptex_pose2& X_WT, haptex_vec2 p_W) {
   const double yx = -std::sin(X_WT.theta_rad), yy = std::cos(X_WT.theta_rad);
   if (finger.tip_shape == HAPTEX_TIP_ROUND && finger.tip_radius_m > 0) {
     const double r = finger.tip_radius_m;
     const double ax = X_WT.x_m - r * std::cos(X_WT.theta_rad), ay = X_WT.y_m - r * std::sin(X_WT.theta_rad);
-    const double dx = c.x - ax, dy = c.y - ay, d = std::hypot(dx, dy);
+    const double dx = p_W.x - ax, dy = p_W.y - ay, d = std::hypot(dx, dy);
     if (d < 1e-12) return 0.0;
     const double along = std::asin(std::clamp((dx * yx + dy * yy) / d, -1.0, 1.0));
     const double edge = std::asin(std::min(1.0, finger.tip_half_width_m / r));
     return along / edge;
   }
-  // flat: the contact is the foot of the perpendicular from c onto the pad line
-  return ((c.x - X_WT.x_m) * yx + (c.y - X_WT.y_m) * yy) / finger.tip_half_width_m;
+  return ((p_W.x - X_WT.x_m) * yx + (p_W.y - X_WT.y_m) * yy) / finger.tip_half_width_m;
+}
+
+// Where on its pad a tip at X_WT touches the model (centre c, radius R): the offset along the
+// pad's y axis as a fraction of the pad's half width (|x| > 1 is off the pad). A round pad touches
+// a circle toward its centre, a flat one at the foot of the perpendicular from it.
+inline double pad_fraction(const haptex_finger_state& finger, const haptex_pose2& X_WT, haptex_vec2 c,
+                           double R) {
+  (void)R;
+  return pad_fraction_at(finger, X_WT, c);
 }
 
 // Phases 2/3: the tip pose that touches the model at contact angle phi_W (world) with tip angle
@@ -138,22 +144,6 @@ inline haptex_pose2 surface_tip_pose(const haptex_finger_state& finger, const Mo
     return {s.p_W.x + r * s.n_W.x + r * std::cos(theta), s.p_W.y + r * s.n_W.y + r * std::sin(theta), theta};
   }
   return {s.p_W.x, s.p_W.y, std::atan2(s.n_W.y, s.n_W.x) + kPlanPi};
-}
-
-// Where on its pad a tip at X_WT touches the surface point p_W: the offset along the pad's y axis
-// as a fraction of the half width (a round pad: the arc angle toward p_W over the arc's half angle).
-inline double pad_fraction_at(const haptex_finger_state& finger, const haptex_pose2& X_WT, haptex_vec2 p_W) {
-  const double yx = -std::sin(X_WT.theta_rad), yy = std::cos(X_WT.theta_rad);
-  if (finger.tip_shape == HAPTEX_TIP_ROUND && finger.tip_radius_m > 0) {
-    const double r = finger.tip_radius_m;
-    const double ax = X_WT.x_m - r * std::cos(X_WT.theta_rad), ay = X_WT.y_m - r * std::sin(X_WT.theta_rad);
-    const double dx = p_W.x - ax, dy = p_W.y - ay, d = std::hypot(dx, dy);
-    if (d < 1e-12) return 0.0;
-    const double along = std::asin(std::clamp((dx * yx + dy * yy) / d, -1.0, 1.0));
-    const double edge = std::asin(std::min(1.0, finger.tip_half_width_m / r));
-    return along / edge;
-  }
-  return ((p_W.x - X_WT.x_m) * yx + (p_W.y - X_WT.y_m) * yy) / finger.tip_half_width_m;
 }
 
 // Two-contact Nguyen margin on the model (both normals through the centre): contacts at world

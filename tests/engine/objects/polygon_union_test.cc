@@ -1,6 +1,7 @@
 // The union of planar loops (Clipper) that the mesh contour takes over the pads' slab.
 #include "objects/polygon_union.h"
 
+#include "geometry/mesh.h"
 #include "objects/geometry2d.h"
 
 #include <gtest/gtest.h>
@@ -11,15 +12,7 @@
 namespace haptex::objects_internal {
 namespace {
 
-double signed_area(const std::vector<Vec2>& loop) {
-  double a = 0.0;
-  for (size_t i = 0; i < loop.size(); ++i) {
-    const Vec2& p = loop[i];
-    const Vec2& q = loop[(i + 1) % loop.size()];
-    a += p.x * q.y - q.x * p.y;
-  }
-  return 0.5 * a;
-}
+double signed_area(const std::vector<Vec2>& loop) { return polygon_area(loop); }
 
 std::vector<Vec2> square(double cx, double cy, double half, bool counter_clockwise = true) {
   std::vector<Vec2> s = {{cx - half, cy - half}, {cx + half, cy - half}, {cx + half, cy + half}, {cx - half, cy + half}};
