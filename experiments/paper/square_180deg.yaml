@@ -3,7 +3,7 @@
 # Measured (README, "The exploration cycle"): the first phase 1 tips the square 27.8 deg, four
 # bypasses of phase 3 (three recovered), -32.1 deg at 5.9 s, then "no stable grasp within the
 # workspace" — further than the 110 deg joints' -27.3 deg at 4.7 s (over hold force 0.2/0.3/0.4 N x
-# mass 25/30/35 g: -31.7 to -32.4 deg against -27.3 to -27.4 deg).
+# mass 25/30/35 g: -31.8 to -32.3 deg against -27.3 to -27.4 deg).
 name: paper_square_180deg
 description: "The paper square with 180 deg joint ranges (the paper's discussion expects more range to get further)."
 seed: 1

@@ -64,21 +64,6 @@ double BoxTracker::support_height_m(double theta_rad, Vec2 h) {
   return h.x * std::abs(std::sin(theta_rad)) + h.y * std::abs(std::cos(theta_rad));
 }
 
-BoxTracker::BoundaryPoint BoxTracker::boundary_at_angle(double angle_rad, Vec2 h) {
-  const double dx = std::cos(angle_rad), dy = std::sin(angle_rad);
-  const double tx = std::abs(dx) > 1e-12 ? h.x / std::abs(dx) : std::numeric_limits<double>::infinity();
-  const double ty = std::abs(dy) > 1e-12 ? h.y / std::abs(dy) : std::numeric_limits<double>::infinity();
-  BoundaryPoint b;
-  if (tx <= ty) {
-    b.p = {tx * dx, tx * dy};
-    b.n = {std::copysign(1.0, dx), 0.0};
-  } else {
-    b.p = {ty * dx, ty * dy};
-    b.n = {0.0, std::copysign(1.0, dy)};
-  }
-  return b;
-}
-
 double BoxTracker::tilt_from_face_rad(double theta_rad) {
   return std::remainder(theta_rad, 0.5 * 3.14159265358979323846);
 }

@@ -59,13 +59,6 @@ class BoxTracker {
   // Extent of the rectangle (orientation theta, half extents h) from its centre along the unit
   // direction n (its support function), and the derivative of that extent with respect to theta.
   static double support_m(Vec2 n, double theta_rad, Vec2 h, double* d_dtheta = nullptr);
-  // Where the ray from the centre at angle_rad (in the rectangle's frame) leaves the rectangle,
-  // and the outward normal of the face it leaves through (both in the rectangle's frame).
-  struct BoundaryPoint {
-    Vec2 p{};
-    Vec2 n{};
-  };
-  static BoundaryPoint boundary_at_angle(double angle_rad, Vec2 h);
   // How far a rectangle at orientation theta is turned from lying on a face, in (-pi/4, pi/4].
   static double tilt_from_face_rad(double theta_rad);
 

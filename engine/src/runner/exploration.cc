@@ -17,6 +17,8 @@
 #include "runner/stick_slip_monitor.h"
 #include "world/world.h"
 
+#include <haptex/exploration_plan.hpp>
+#include <haptex/exploration_task.hpp>
 #include <haptex/finger_kinematics.hpp>
 
 #include <nlohmann/json.hpp>
@@ -399,14 +401,6 @@ class Explorer {
       box_theta_ = 0.0;
     }
     tracker_.update(points.data(), normals.data(), n);
-    if (getenv("HAPTEX_DEBUG_BOX") && std::abs(view_.time_s - 1.0) < 0.0005) {
-      for (int i = 0; i < n; ++i) {
-        const Vec2 tc{view_.X_WO.x_m, view_.X_WO.y_m};
-        std::fprintf(stderr, "pt %d (%.2f, %.2f) d_est %.3f mm d_true %.3f mm\n", i, points[i].x * 1e3, points[i].y * 1e3,
-                     1e3 * BoxTracker::signed_distance_m(points[i], tracker_.centre_W_m(), tracker_.theta_W_rad(), half_),
-                     1e3 * BoxTracker::signed_distance_m(points[i], tc, view_.X_WO.theta_rad, half_));
-      }
-    }
     const Vec2 c = tracker_.centre_W_m();
     const double theta = tracker_.theta_W_rad();
     v_box_ = add(scale(v_box_, 0.9), scale(scale(sub(c, box_c_), 1.0 / h), 0.1));  // low-pass
@@ -419,6 +413,10 @@ class Explorer {
     omega_est_ = omega_box_;
     estimate_valid_ = true;
   }
+
+  // A box model's lowest corner now, of two level ones the one on the side it turns to (clockwise:
+  // +x); phase 1 pivots it there.
+  Vec2 pivot_corner_W() const { return BoxTracker::lowest_corner_W(c_, theta_est_, half_, -rotation_sign_); }
 
   haptex_object_estimate estimate() const {
     haptex_object_estimate o{};
@@ -558,12 +556,7 @@ class Explorer {
     double lo = kInf, hi = -kInf;
     for (int i = 0; i < view_.num_contacts; ++i) {
       const haptex_contact& c = view_.contacts[i];
-      const bool object_is_a = c.body_a.kind == HAPTEX_BODY_OBJECT;
-      const haptex_body_ref& other = object_is_a ? c.body_b : c.body_a;
-      if ((!object_is_a && c.body_b.kind != HAPTEX_BODY_OBJECT) || other.kind != HAPTEX_BODY_FINGER_LINK ||
-          other.finger != f || other.link != HAPTEX_JOINTS_PER_FINGER - 1)
-        continue;
-      if (c.normal_force_N <= 0.0 && c.penetration_m <= 0.0) continue;
+      if (!haptex::exploration::is_pad_contact(c, f) || (c.normal_force_N <= 0.0 && c.penetration_m <= 0.0)) continue;
       const Vec2 p = to_vec(c.body_a.kind == HAPTEX_BODY_OBJECT ? c.p_W_on_a : c.p_W_on_b);
       const double y = dot(sub(p, Vec2{X_WT.x_m, X_WT.y_m}), y_T);
       lo = std::min(lo, y);
@@ -1004,9 +997,11 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
       // estimate into it as well measured worse on the square)
       const PlannerModel learned = object_model.model_for_planner();
       if (ex.plan_with_estimate && learned.from_data && !x.box_) pin.object.radius_m = learned.radius_m;
+      // a box turned on the palm pivots about its lowest corner on the side it turns to
+      pivot_W = x.pivot_corner_W();
+      pivot_centre_W = x.c_;
       if (x.box_ && x.tracker_started_ && out.phase == ExplorationPhase::phase1 && out.roles.palm_contact) {
-        pin.p_W_palm_pivot = to_c(BoxTracker::lowest_corner_W(
-            x.c_, x.theta_est_, x.half_, ex.direction == ExplorationDirection::clockwise ? 1.0 : -1.0));
+        pin.p_W_palm_pivot = to_c(pivot_W);
         pin.palm_pivot_valid = 1;
       }
       plan = haptex_planner_output{};
@@ -1038,9 +1033,6 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
       // with the palm holding, the object is meant to rest on it (phase 1 may have lifted it)
       const double resting_height_m = x.box_ ? BoxTracker::support_height_m(x.theta_est_, x.half_) : x.R_;
       if (out.roles.palm_holds) phase_start_centre.y = std::min(phase_start_centre.y, view.palm_top_y_m + resting_height_m);
-      // a box turned on the palm pivots about its lowest corner on the side it turns to
-      pivot_W = BoxTracker::lowest_corner_W(x.c_, x.theta_est_, x.half_, ex.direction == ExplorationDirection::clockwise ? 1.0 : -1.0);
-      pivot_centre_W = x.c_;
       if (out.roles.moving_finger >= 0) {
         move_start_angle_O = pin.start_contact_angle_O_rad;
         const int mf = out.roles.moving_finger;
@@ -1085,10 +1077,7 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
     task.palm_pivot_valid = 0;
     task.palm_pivot_tilted = 0;
     if (x.box_ && x.tracker_started_ && (out.roles.palm_holds || out.roles.palm_contact)) {
-      const double side = ex.direction == ExplorationDirection::clockwise ? 1.0 : -1.0;
-      const Vec2 corner = out.phase == ExplorationPhase::phase1
-                              ? pivot_W
-                              : BoxTracker::lowest_corner_W(x.c_, x.theta_est_, x.half_, side);
+      const Vec2 corner = out.phase == ExplorationPhase::phase1 ? pivot_W : x.pivot_corner_W();
       task.p_W_palm_pivot = to_c(corner);
       task.palm_pivot_valid = 1;
       task.palm_pivot_tilted = std::abs(BoxTracker::tilt_from_face_rad(x.theta_est_)) > kBoxTilted_rad ? 1 : 0;
@@ -1122,11 +1111,12 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
       task.contact_angle_O_rad = angle_O;
       task.p_WC_target = to_c(add(phase_start_centre, scale(n, x.R_)));
       task.n_C_W_target = to_c(n);
-      if (x.box_) {  // on the box's boundary, where the ray at angle_O leaves it, with that face's normal
-        const BoxTracker::BoundaryPoint b = BoxTracker::boundary_at_angle(angle_O, x.half_);
-        const double cs = std::cos(phase_start_theta_est), sn = std::sin(phase_start_theta_est);
-        task.p_WC_target = to_c(add(phase_start_centre, Vec2{cs * b.p.x - sn * b.p.y, sn * b.p.x + cs * b.p.y}));
-        task.n_C_W_target = to_c(Vec2{cs * b.n.x - sn * b.n.y, sn * b.n.x + cs * b.n.y});
+      if (x.box_) {  // on the box's face the ray at angle_O leaves it through (as the planner has it)
+        haptex_object_estimate planned = x.estimate();
+        planned.X_WO = {phase_start_centre.x, phase_start_centre.y, phase_start_theta_est};
+        const haptex::exploration::ModelSurfacePoint sp = haptex::exploration::model_surface_at(planned, angle_O);
+        task.p_WC_target = sp.p_W;
+        task.n_C_W_target = sp.n_W;
       }
       task.pad_offset_m = (1.0 - s) * move_pad_offset_m;
       task.tip_theta_W_target_rad = plan.tip_theta_start_W_rad + s * (plan.tip_theta_final_W_rad - plan.tip_theta_start_W_rad);

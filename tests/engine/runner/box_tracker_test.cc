@@ -2,6 +2,8 @@
 // normals, against known poses (points placed on the faces of a rectangle at a given pose).
 #include "runner/box_tracker.h"
 
+#include <haptex/exploration_plan.hpp>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -84,14 +86,23 @@ TEST(BoxTracker, SupportHeightCornerAndBoundary) {
   EXPECT_NEAR(p.y, c.y + std::sin(a) * 0.02 + std::cos(a) * -0.02, 1e-15);
   EXPECT_NEAR(BoxTracker::lowest_corner_W(c, 0.0, {0.02, 0.02}, 1.0).x, 0.02, 1e-15);
   EXPECT_NEAR(BoxTracker::lowest_corner_W(c, 0.0, {0.02, 0.02}, -1.0).x, -0.02, 1e-15);
-  // the ray at 30 deg leaves a 40 x 30 mm box through its right face, at 60 deg through its top
-  const BoxTracker::BoundaryPoint r = BoxTracker::boundary_at_angle(kPi / 6, kHalf);
-  EXPECT_NEAR(r.p.x, 0.02, 1e-15);
-  EXPECT_NEAR(r.p.y, 0.02 * std::tan(kPi / 6), 1e-15);
-  EXPECT_EQ(r.n.x, 1.0);
-  const BoxTracker::BoundaryPoint t = BoxTracker::boundary_at_angle(kPi / 3, kHalf);
-  EXPECT_NEAR(t.p.y, 0.015, 1e-15);
-  EXPECT_EQ(t.n.y, 1.0);
+  // the planner's box surface (exploration_plan.hpp, what the runner's moving target uses too): the
+  // ray at 30 deg leaves a 40 x 30 mm box through its right face, at 60 deg through its top; turned
+  // by 90 deg about (1, 2) cm, the right face's point is above the centre, its normal +y
+  haptex_object_estimate box{};
+  box.box_half_extents_m = {kHalf.x, kHalf.y};
+  const auto r = haptex::exploration::model_surface_at(box, kPi / 6);
+  EXPECT_NEAR(r.p_W.x, 0.02, 1e-15);
+  EXPECT_NEAR(r.p_W.y, 0.02 * std::tan(kPi / 6), 1e-15);
+  EXPECT_EQ(r.n_W.x, 1.0);
+  const auto t = haptex::exploration::model_surface_at(box, kPi / 3);
+  EXPECT_NEAR(t.p_W.y, 0.015, 1e-15);
+  EXPECT_EQ(t.n_W.y, 1.0);
+  box.X_WO = {0.01, 0.02, kPi / 2};
+  const auto q = haptex::exploration::model_surface_at(box, 0.0);
+  EXPECT_NEAR(q.p_W.x, 0.01, 1e-15);
+  EXPECT_NEAR(q.p_W.y, 0.04, 1e-15);
+  EXPECT_NEAR(q.n_W.y, 1.0, 1e-15);
   EXPECT_NEAR(BoxTracker::tilt_from_face_rad(kPi / 2 + 0.1), 0.1, 1e-12);
 }
 
