@@ -31,12 +31,16 @@ struct LpOutcome {
   std::array<ContactForce2, kMaxGraspContacts> forces{};
 };
 
-// feasibility at erosion δ: variables [c+_i, c−_i]_i, surplus_i, (slack_i)
+// feasibility at erosion δ: variables [c+_i, c−_i]_i, (surplus_i), (slack_i). With f_min = 0
+// (the exploration's case) the rows f_n ≥ f_min are implied by c ≥ 0 and left out: the same
+// feasible set in a 3 + k-row LP instead of 3 + 2k rows (fewer pivots, a smaller basis to check).
 LpOutcome feasible_at(const LpProblem& p, double delta_rad) {
   const auto k = static_cast<Eigen::Index>(p.contacts.size());
   const bool bounded = std::isfinite(p.f_max_N);
-  const Eigen::Index rows = 3 + k + (bounded ? k : 0);
-  const Eigen::Index cols = 2 * k + k + (bounded ? k : 0);
+  const bool floored = p.f_min_N > 0.0;
+  const Eigen::Index floor_rows = floored ? k : 0;
+  const Eigen::Index rows = 3 + floor_rows + (bounded ? k : 0);
+  const Eigen::Index cols = 2 * k + floor_rows + (bounded ? k : 0);
   SimplexMatrix A = SimplexMatrix::Zero(rows, cols);
   SimplexRhs b = SimplexRhs::Zero(rows);
   std::array<double, kMaxGraspContacts> mu_eff{};
@@ -50,16 +54,19 @@ LpOutcome feasible_at(const LpProblem& p, double delta_rad) {
     A.block(0, 2 * i, 3, 1) = p.G.col(2 * i) + mu * p.G.col(2 * i + 1);
     A.block(0, 2 * i + 1, 3, 1) = p.G.col(2 * i) - mu * p.G.col(2 * i + 1);
     // f_min ≤ c+ + c−  (surplus)
-    A(3 + i, 2 * i) = 1.0;
-    A(3 + i, 2 * i + 1) = 1.0;
-    A(3 + i, 2 * k + i) = -1.0;
-    b(3 + i) = p.f_min_N;
+    if (floored) {
+      A(3 + i, 2 * i) = 1.0;
+      A(3 + i, 2 * i + 1) = 1.0;
+      A(3 + i, 2 * k + i) = -1.0;
+      b(3 + i) = p.f_min_N;
+    }
     // c+ + c− ≤ f_max  (slack)
     if (bounded) {
-      A(3 + k + i, 2 * i) = 1.0;
-      A(3 + k + i, 2 * i + 1) = 1.0;
-      A(3 + k + i, 3 * k + i) = 1.0;
-      b(3 + k + i) = p.f_max_N;
+      const Eigen::Index row = 3 + floor_rows + i;
+      A(row, 2 * i) = 1.0;
+      A(row, 2 * i + 1) = 1.0;
+      A(row, 2 * k + floor_rows + i) = 1.0;
+      b(row) = p.f_max_N;
     }
   }
   b.head(3) = p.minus_w_ext;

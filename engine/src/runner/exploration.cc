@@ -675,6 +675,7 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
     if (config.sensors[i].name == "haptex.sensor.tactile_array") tactile_sensor = static_cast<int>(i);
   if (tactile_sensor >= 0) truth_field = std::make_unique<ObjectDistanceField>(build_object_geometry(config.scene.object));
   std::array<TactileLocalisationScore, 2> tactile_score;
+  std::array<PadContactScorer, 2> pad_truth;  // (per finger: its rays are kept from tick to tick)
 
   EventLog events;
   CsvWriter timeseries;
@@ -1278,7 +1279,7 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
           row[k++] = sh.peak_fraction;
           // localisation against the exact contact (about 800 rays: at the logging rate only)
           if (frame && frame->in_contact && truth_field)
-            tactile_score[static_cast<size_t>(f)].add(frame->centroid_u_m, true_pad_contact(*truth_field, view.fingers[f], view.X_WO));
+            tactile_score[static_cast<size_t>(f)].add(frame->centroid_u_m, pad_truth[static_cast<size_t>(f)](*truth_field, view.fingers[f], view.X_WO));
         }
       }
       for (int i = 0; i < num_channels; ++i) row[k++] = channels->values[i];

@@ -20,16 +20,34 @@ nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::js
 
 PadContactTruth true_pad_contact(const ObjectDistanceField& field, const haptex_finger_state& finger,
                                  const haptex_pose2& X_WO, double resolution_m, double max_gap_m) {
+  PadContactScorer scorer;
+  return scorer(field, finger, X_WO, resolution_m, max_gap_m);
+}
+
+PadContactTruth PadContactScorer::operator()(const ObjectDistanceField& field, const haptex_finger_state& finger,
+                                             const haptex_pose2& X_WO, double resolution_m, double max_gap_m) {
   PadContactTruth out;
   const bool round = finger.tip_shape == HAPTEX_TIP_ROUND && finger.tip_radius_m > 0.0;
   const double R = finger.tip_radius_m, hw = finger.tip_half_width_m;
   if (!(hw > 0.0) || !(resolution_m > 0.0)) return out;
-  const double u_max = round ? R * std::asin(std::min(1.0, hw / R)) : hw;
-  const int n = std::max(3, static_cast<int>(std::floor(2.0 * u_max / resolution_m)) + 1);
-  std::vector<double> grid_u(static_cast<size_t>(n));
-  for (int i = 0; i < n; ++i) grid_u[static_cast<size_t>(i)] = -u_max + 2.0 * u_max * i / (n - 1);
-  tac::PadRays rays(grid_u, std::vector<double>{0.0});
-  rays.set_shape(round, R, hw, tac::kInf);
+  if (!shaped_ || round_ != round || radius_m_ != R || half_width_m_ != hw || resolution_m_ != resolution_m) {
+    shaped_ = true;
+    round_ = round;
+    radius_m_ = R;
+    half_width_m_ = hw;
+    resolution_m_ = resolution_m;
+    u_max_m_ = round ? R * std::asin(std::min(1.0, hw / R)) : hw;
+    const int count = std::max(3, static_cast<int>(std::floor(2.0 * u_max_m_ / resolution_m)) + 1);
+    grid_u_.resize(static_cast<size_t>(count));
+    for (int i = 0; i < count; ++i) grid_u_[static_cast<size_t>(i)] = -u_max_m_ + 2.0 * u_max_m_ * i / (count - 1);
+    gaps_.resize(static_cast<size_t>(count));
+    rays_ = tac::PadRays(grid_u_, std::vector<double>{0.0});
+    rays_.set_shape(round, R, hw, tac::kInf);
+  }
+  const double u_max = u_max_m_;
+  const std::vector<double>& grid_u = grid_u_;
+  const int n = static_cast<int>(grid_u.size());
+  tac::PadRays& rays = rays_;
   const tac::Pose2d X_OT = tac::relative_pose({X_WO.x_m, X_WO.y_m, X_WO.theta_rad},
                                               {finger.X_WT.x_m, finger.X_WT.y_m, finger.X_WT.theta_rad});
   rays.set_pose(X_OT);
@@ -78,7 +96,7 @@ PadContactTruth true_pad_contact(const ObjectDistanceField& field, const haptex_
 
   // no overlap (no ray starts inside the object, as the pass above proved): every ray, for the
   // closest point
-  std::vector<double> gaps(static_cast<size_t>(n));
+  std::vector<double>& gaps = gaps_;
   for (int i = 0; i < n; ++i) {
     const double g = rays.gap_m(sdf, i, 0, max_gap_m);
     gaps[static_cast<size_t>(i)] = g;

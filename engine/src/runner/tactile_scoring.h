@@ -14,6 +14,7 @@
 #pragma once
 
 #include <haptex/plugin_abi.h>
+#include <haptex/tactile_model.hpp>
 
 #include "objects/objects.h"
 
@@ -41,6 +42,25 @@ struct PadContactTruth {
 PadContactTruth true_pad_contact(const ObjectDistanceField& field, const haptex_finger_state& finger,
                                  const haptex_pose2& X_WO, double resolution_m = 2.5e-5,
                                  double max_gap_m = 1e-3);
+
+// true_pad_contact for a sequence of frames of one pad: the same answers bit for bit, but the
+// rays (the pad's ~800 points and normals, a cosine and a sine each on a round pad) and the
+// scratch are kept from call to call and rebuilt only when the pad's shape or the resolution
+// changes, so a call in the tick loop allocates nothing.
+class PadContactScorer {
+ public:
+  PadContactTruth operator()(const ObjectDistanceField& field, const haptex_finger_state& finger,
+                             const haptex_pose2& X_WO, double resolution_m = 2.5e-5, double max_gap_m = 1e-3);
+
+ private:
+  bool shaped_ = false;  // the members below describe a pad
+  bool round_ = false;
+  double radius_m_ = 0.0, half_width_m_ = 0.0, resolution_m_ = 0.0;
+  double u_max_m_ = 0.0;
+  std::vector<double> grid_u_;
+  std::vector<double> gaps_;
+  tactile::PadRays rays_;
+};
 
 // Localisation error statistics over frames.
 class TactileLocalisationScore {
