@@ -1,5 +1,5 @@
 # The held ball with the fingertip sensors: an 8×8 tactile array and a strain-gauge force sensor
-# on each fingertip. Writes tactile.csv (one image per tick per fingertip, measured and
+# on each fingertip. Writes tactile.npy (one image per tick per fingertip, measured and
 # noise-free) and the sensors' channels in timeseries.csv (sensor0_… tactile, sensor1_… force).
 name: hold_ball_tactile
 description: The paper's hand holds the ball at 0.3 N; both fingertips sense it.

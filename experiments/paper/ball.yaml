@@ -6,7 +6,7 @@
 # ranges, bases 45 mm either side of the palm centre and 20 mm below the palm's top, so the ball
 # resting on the palm (gravity points into the palm) sits in the middle of both workspaces.
 # Left: flat pad; right: round 25 mm pad. μ = 1 on every pair.
-# Sensors, as the paper's fingertips: an 8×8 tactile array on each (tactile.csv; the object model
+# Sensors, as the paper's fingertips: an 8×8 tactile array on each (tactile.npy; the object model
 # takes the contact from its centroid) and the strain-gauge fingertip force sensors (0.02 N noise).
 # The hand learns the object's shape and friction from touch (object_model.json), and plans with
 # the radius it estimated once that is usable (exploration.plan_with_estimate).

@@ -7,7 +7,7 @@
 # planner's model is a featureless sphere of about the ball's diameter, as in the paper.
 # Friction: μs = 1.0 on every body; the ball's kinetic coefficient is 0.8 (SCIENCE.md §5.1), so a
 # sliding fingertip can stick and slip (pad–ball μk = 1.0 × 0.8; the palm–ball pair too).
-# Sensors: an 8×8 tactile array on each fingertip (tactile.csv) and the strain-gauge fingertip
+# Sensors: an 8×8 tactile array on each fingertip (tactile.npy) and the strain-gauge fingertip
 # force sensors (0.02 N noise, 200 Hz), whose channels go to timeseries.csv.
 name: paper_ball_ridge
 description: Three-phase exploration of the ball with a ridge (Fig. 4), clockwise, one revolution, with tactile arrays and force sensors.

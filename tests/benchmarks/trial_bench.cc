@@ -15,7 +15,7 @@
 //                                run_trial; the per-tick cost is the difference of two lengths,
 //                                (T(N) − T(1)) / (N − 1), which removes set-up and summary.
 //   TactileSensor/...            the tactile plugin alone (both fingertips), both sensors, the
-//                                force plugin alone, and both with their tactile.csv rows
+//                                force plugin alone, and both with their tactile.npy records
 //                                written, on a held-ball view (the same work per sensor in each).
 //   TimeseriesRow                one timeseries.csv row of the hold trial's width.
 //   ArcFit50                     one 50-point arc fit (engine/src/estimation).
@@ -202,7 +202,7 @@ void BM_Trial(benchmark::State& state, long ticks, bool log) {
 // and streams); "tactile alone" measuring more than "tactile + force" is load from other
 // processes (medians of 3 on a shared 2-core machine), not extra work: in instructions
 // (callgrind) the force sensors add about 3 % to the tactile tick.
-// `log`: with tactile.csv open, so each call also formats and writes the two frames' rows.
+// `log`: with the tactile log open (tactile.npy), so each call also writes the two frames.
 void BM_TactileSensor(benchmark::State& state, int which, bool log) {
   ExperimentConfig c = setup().hold;
   if (which == 0) c.sensors.resize(1);
@@ -487,7 +487,7 @@ void print_table(const CollectingReporter& rep) {
   std::printf("%-58s %9.2f us %8.2f R\n", "force sensors alone (both fingertips, one tick)", us(force_s), force_s / raw_tuned_s);
   std::printf("%-58s %9.2f us %8.2f R   <- target <= 0.25\n", "tactile + force sensors (one tick)", us(sensors_s),
               sensors_s / raw_tuned_s);
-  std::printf("%-58s %9.2f us %8.2f R\n", "  + writing their 2 tactile.csv rows (280 numbers)", us(sensors_log_s - sensors_s),
+  std::printf("%-58s %9.2f us %8.2f R\n", "  + writing their 2 tactile.npy records (2.2 kB)", us(sensors_log_s - sensors_s),
               (sensors_log_s - sensors_s) / raw_tuned_s);
   std::printf("%-58s %9.2f us %8.2f R\n", "one timeseries.csv row (75 numbers)", us(row_s), row_s / raw_tuned_s);
   std::printf("%-58s %9.2f us %8.2f R\n", "one grasp friction margin (exploration: 3 per tick)", us(margin_s),
@@ -569,7 +569,7 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("BM_TactileSensor/tactile", BM_TactileSensor, 0, false)->Unit(kMicrosecond);
   benchmark::RegisterBenchmark("BM_TactileSensor/tactile+force", BM_TactileSensor, 1, false)->Unit(kMicrosecond);
   benchmark::RegisterBenchmark("BM_TactileSensor/force", BM_TactileSensor, 2, false)->Unit(kMicrosecond);
-  // bounded iterations: every call appends 2.8 kB to tactile.csv
+  // bounded iterations: every call appends 2.2 kB to tactile.npy
   benchmark::RegisterBenchmark("BM_TactileSensor/tactile+force+log", BM_TactileSensor, 1, true)
       ->Iterations(5000)
       ->Unit(kMicrosecond);

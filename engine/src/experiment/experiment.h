@@ -45,8 +45,14 @@ struct PluginChoice {
   std::string key_path;     // "controller"
 };
 
+// How tactile frames are written: tactile.npy (binary records, the default: writing a frame costs
+// a copy) or tactile.csv (text, one row per frame; formatting its ~260 distinct numbers costs
+// about 1.5 µs per tick more, 0.13 of a raw Bullet step of the hold scene).
+enum class TactileFormat { npy, csv };
+
 struct OutputConfig {
   int timeseries_every_ticks = 1;  // write one timeseries row every N ticks; [1, 100000]
+  TactileFormat tactile_format = TactileFormat::npy;
 };
 
 enum class ExplorationDirection { clockwise, counter_clockwise };

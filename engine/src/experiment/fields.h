@@ -103,6 +103,13 @@ struct EnumNames<ExplorationDirection> {
       {"counter_clockwise", ExplorationDirection::counter_clockwise}};
 };
 
+template <>
+struct EnumNames<TactileFormat> {
+  static constexpr std::string_view noun = "tactile format";
+  static constexpr std::pair<std::string_view, TactileFormat> values[] = {{"npy", TactileFormat::npy},
+                                                                          {"csv", TactileFormat::csv}};
+};
+
 template <class E>
 std::string_view enum_name(E value) {
   for (const auto& [name, v] : EnumNames<E>::values)
@@ -226,6 +233,7 @@ void visit_fields(V& v, ObjectConfig& s) {
 template <class V>
 void visit_fields(V& v, OutputConfig& s) {
   v("timeseries_every_ticks", s.timeseries_every_ticks);
+  v("tactile_format", s.tactile_format);
 }
 
 template <class V>

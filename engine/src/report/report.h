@@ -10,7 +10,7 @@
 // phase (palm, object outline at its pose, finger outlines at the start (dotted) and end (solid) of
 // the phase, contact points); Fig. 4-style plots against time with the phases shaded (tip normal
 // and tangential force per finger, object rotation, grasp and workspace margins); tactile images
-// with a frame picker when tactile.csv exists; the curvature profile against the truth with the
+// with a frame picker when tactile.npy or tactile.csv exists; the curvature profile against the truth with the
 // features when object_model.json exists; and an animation of the run with a slider.
 //
 // object_model.json (written by the estimators; every key optional):

@@ -367,7 +367,7 @@ let tactileFollow = null;
 function tactile() {
   const host = byId("tactile");
   const arrays = DATA.tactile;
-  if (!arrays || !arrays.length || !arrays[0].frames.length) { host.append(h("p", { class: "note", text: "No tactile sensor in this run (no tactile.csv)." })); return; }
+  if (!arrays || !arrays.length || !arrays[0].frames.length) { host.append(h("p", { class: "note", text: "No tactile sensor in this run (no tactile.npy or tactile.csv)." })); return; }
   host.append(h("p", { class: "caption", text: "Pressure over each fingertip array, as in the snapshots of Fig. 4: a strip of frames while the pad touches, then any frame. Cross: the measured centroid. Colour: pressure, one scale per array." }));
   const vmaxOf = (a) => { let m = 0; for (const fr of a.frames) for (const v of fr.p) if (finite(v) && v > m) m = v; return m > 0 ? m : 1; };
   const label = (a) => FINGER[a.finger] ? FINGER[a.finger].name + " fingertip" : "finger " + a.finger;

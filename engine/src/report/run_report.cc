@@ -6,6 +6,7 @@
 #include "report/report.h"
 
 #include "core/errors.h"
+#include "core/npy.h"
 #include "experiment/experiment.h"
 #include "objects/objects.h"
 
@@ -690,11 +691,13 @@ json plots_json(const Inputs& in, size_t buckets) {
   return plots;
 }
 
-// ---- tactile.csv -------------------------------------------------------------------------------
+// ---- tactile.npy / tactile.csv -----------------------------------------------------------------
 
 json tactile_json(const Inputs& in, size_t max_frames, std::vector<std::string>& warnings) {
-  const std::string path = in.dir + "/tactile.csv";
   std::error_code ec;
+  const bool npy = fs::exists(in.dir + "/tactile.npy", ec);
+  const std::string file = npy ? "tactile.npy" : "tactile.csv";
+  const std::string path = in.dir + "/" + file;
   if (!fs::exists(path, ec)) return nullptr;
   const double end_s = number_or(in.summary, "sim_time_s", in.ts.rows ? in.ts.at("time_s").back() : 1.0);
   const double dt = std::max(end_s, 1e-9) / static_cast<double>(std::max<size_t>(max_frames, 1));
@@ -710,9 +713,11 @@ json tactile_json(const Inputs& in, size_t max_frames, std::vector<std::string>&
   try {
     auto on_header = [&](const std::vector<std::string>& h) {
       for (size_t i = 0; i < h.size(); ++i) index[h[i]] = i;
-      for (const char* need : {"time_s", "sensor", "finger", "rows", "cols", "p0_Pa"})
-        if (!index.count(need)) throw InputError(path + ": no column " + need);
-      ip0 = index["p0_Pa"];
+      // (the first element: p0_Pa in the CSV, p_Pa[0] of the .npy's image field)
+      const char* first_element = npy ? "p_Pa[0]" : "p0_Pa";
+      for (const char* need : {"time_s", "sensor", "finger", "rows", "cols", first_element})
+        if (!index.count(need)) throw InputError(path + ": no " + (npy ? "field " : "column ") + need);
+      ip0 = index[first_element];
     };
     auto get = [&](const std::vector<double>& row, const char* name) {
       const auto it = index.find(name);
@@ -745,9 +750,12 @@ json tactile_json(const Inputs& in, size_t max_frames, std::vector<std::string>&
                           {"p", std::move(p)}});
       return true;
     };
-    stream_numeric_csv(path, on_header, on_row);
+    if (npy)
+      read_npy_records(path, on_header, on_row);
+    else
+      stream_numeric_csv(path, on_header, on_row);
   } catch (const InputError& e) {
-    warnings.push_back(std::string("tactile.csv: not shown: ") + e.what());
+    warnings.push_back(file + ": not shown: " + e.what());
     return nullptr;
   }
   json out = json::array();

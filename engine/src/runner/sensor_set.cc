@@ -20,6 +20,7 @@ SensorSet::SensorSet(const ExperimentConfig& config, const PluginRegistry& regis
   if (config.sensors.empty()) return;
   // tactile frames at the time series' rate: every tick at 1 kHz would be ~2.6 MB per second
   tactile_every_ticks_ = std::max(1, config.output.timeseries_every_ticks);
+  tactile_npy_ = config.output.tactile_format == TactileFormat::npy;
   distance_field_ = std::make_unique<ObjectDistanceField>(build_object_geometry(config.scene.object));
   for (size_t i = 0; i < config.sensors.size(); ++i) {
     const PluginChoice& choice = config.sensors[i];
@@ -79,22 +80,43 @@ std::vector<std::string> SensorSet::descriptions() const {
 }
 
 void SensorSet::open_tactile_log(const std::string& dir) {
-  if (!dir.empty() && !sensors_.empty()) tactile_path_ = dir + "/tactile.csv";
+  if (!dir.empty() && !sensors_.empty()) tactile_path_ = dir + (tactile_npy_ ? "/tactile.npy" : "/tactile.csv");
 }
 
 void SensorSet::write_frame(int sensor_index, const haptex_world_view& view,
                             const haptex_tactile_frame& frame) {
   if (tactile_path_.empty()) return;
   const size_t elements = static_cast<size_t>(std::clamp(frame.rows * frame.cols, 0, HAPTEX_MAX_TACTILE_ELEMENTS));
-  if (!tactile_.enabled()) {  // the header needs the array size, known from the first frame
-    std::vector<std::string> columns = {"time_s", "tick", "sensor", "finger", "rows", "cols",
-                                        "pitch_m", "in_contact", "centroid_u_m", "centroid_v_m",
-                                        "true_contact_u_m", "total_force_N"};
-    for (size_t e = 0; e < elements; ++e) columns.push_back("p" + std::to_string(e) + "_Pa");
-    for (size_t e = 0; e < elements; ++e) columns.push_back("true_p" + std::to_string(e) + "_Pa");
-    tactile_.open(tactile_path_, columns);
+  if (!tactile_csv_.enabled() && !tactile_records_.enabled()) {
+    // the layout needs the array size, known from the first frame
     tactile_elements_ = elements;
-    tactile_row_.assign(columns.size(), std::numeric_limits<double>::quiet_NaN());
+    if (tactile_npy_) {
+      // (a frame of rows × cols; sub-array fields need both > 0)
+      const int rows = elements > 0 ? frame.rows : 1, cols = elements > 0 ? frame.cols : 1;
+      tactile_elements_ = static_cast<size_t>(rows) * static_cast<size_t>(cols);
+      tactile_records_.open(tactile_path_, {{"time_s", NpyType::f8},
+                                            {"tick", NpyType::i8},
+                                            {"sensor", NpyType::i4},
+                                            {"finger", NpyType::i4},
+                                            {"rows", NpyType::i4},
+                                            {"cols", NpyType::i4},
+                                            {"pitch_m", NpyType::f8},
+                                            {"in_contact", NpyType::i4},
+                                            {"centroid_u_m", NpyType::f8},
+                                            {"centroid_v_m", NpyType::f8},
+                                            {"true_contact_u_m", NpyType::f8},
+                                            {"total_force_N", NpyType::f8},
+                                            {"p_Pa", NpyType::f8, rows, cols},
+                                            {"true_p_Pa", NpyType::f8, rows, cols}});
+    } else {
+      std::vector<std::string> columns = {"time_s", "tick", "sensor", "finger", "rows", "cols",
+                                          "pitch_m", "in_contact", "centroid_u_m", "centroid_v_m",
+                                          "true_contact_u_m", "total_force_N"};
+      for (size_t e = 0; e < elements; ++e) columns.push_back("p" + std::to_string(e) + "_Pa");
+      for (size_t e = 0; e < elements; ++e) columns.push_back("true_p" + std::to_string(e) + "_Pa");
+      tactile_csv_.open(tactile_path_, columns);
+    }
+    tactile_row_.assign(12 + 2 * tactile_elements_, std::numeric_limits<double>::quiet_NaN());
   }
   size_t k = 0;
   double* row = tactile_row_.data();
@@ -113,9 +135,15 @@ void SensorSet::write_frame(int sensor_index, const haptex_world_view& view,
   // Frames of another size than the first are padded with NaN (never written out of bounds).
   for (size_t e = 0; e < tactile_elements_; ++e) row[k++] = e < elements ? frame.pressure_Pa[e] : std::nan("");
   for (size_t e = 0; e < tactile_elements_; ++e) row[k++] = e < elements ? frame.pressure_true_Pa[e] : std::nan("");
-  tactile_.write_row(row);
+  if (tactile_npy_)
+    tactile_records_.append(row);
+  else
+    tactile_csv_.write_row(row);
 }
 
-void SensorSet::close() { tactile_.close(); }
+void SensorSet::close() {
+  tactile_csv_.close();
+  tactile_records_.close();
+}
 
 }  // namespace haptex

@@ -1,13 +1,15 @@
 // The sensor plugins of a trial: created at set-up, run at step 1 of every tick (after the world's
 // last step, before phase logic and controllers), each with its own random stream and the exact
 // shape query of the true object. Their channels go to timeseries.csv; their tactile frames to
-// tactile.csv (one row per tick per frame; layout in README.md).
+// tactile.npy (default) or tactile.csv (output.tactile_format; one record or row per frame;
+// layout in README.md).
 #pragma once
 
 #include "experiment/experiment.h"
 #include "objects/objects.h"
 #include "plugin_host/plugin_host.h"
 #include "runner/output_files.h"
+#include "core/npy.h"
 #include "core/rng.h"
 
 #include <memory>
@@ -28,7 +30,7 @@ class SensorSet {
   std::string reset(const haptex_world_view& view);
   // Column names of the channels, prefixed "sensor<i>_"; fixed after reset().
   const std::vector<std::string>& channel_columns() const { return channel_columns_; }
-  // Runs every sensor on `view`; writes tactile frames to tactile.csv when open. Never throws.
+  // Runs every sensor on `view`; writes tactile frames to the tactile log when open. Never throws.
   std::string sense(const haptex_world_view& view);
   // Current channel values, in channel_columns() order.
   void channel_values(double* out) const;
@@ -37,7 +39,7 @@ class SensorSet {
   // The latest output of sensor i (its tactile frames and channels), valid until the next sense().
   const haptex_sensor_output& output(size_t i) const { return *sensors_[i].output; }
   size_t size() const { return sensors_.size(); }
-  // Opens <dir>/tactile.csv (the header is written with the first frame, then one frame per
+  // Opens <dir>/tactile.npy or .csv (the header is written with the first frame, then one frame per
   // output.timeseries_every_ticks ticks). Empty dir: no file.
   void open_tactile_log(const std::string& dir);
   void close();
@@ -58,7 +60,9 @@ class SensorSet {
   std::vector<Sensor> sensors_;
   std::vector<std::string> channel_columns_;
   std::string tactile_path_;
-  CsvWriter tactile_;
+  bool tactile_npy_ = true;  // output.tactile_format
+  CsvWriter tactile_csv_;
+  NpyRecordWriter tactile_records_;
   size_t tactile_elements_ = 0;
   std::vector<double> tactile_row_;
   int tactile_every_ticks_ = 1;

@@ -92,7 +92,7 @@ TEST(ExperimentErrors, WrongTypes) {
                           "x.yaml:10:5: hand.left.link_radius_m: expected a number, got an empty value",
                           "x.yaml:8:20: hand.left.joint_min_deg: expected 3 numbers, got 2",
                           "x.yaml:11:9: output: expected a mapping, got a sequence; allowed keys: "
-                          "timeseries_every_ticks"));
+                          "timeseries_every_ticks, tactile_format"));
 }
 
 TEST(ExperimentErrors, NumbersAreStrict) {
@@ -522,6 +522,12 @@ TEST(ExplorationSection, IsReadAndRoundTrips) {
   const ExperimentConfig again = load_experiment_from_string(text, "x.yaml");
   EXPECT_EQ(resolved_yaml(again), text);
   EXPECT_EQ(again.exploration.planner.params.at("contact_speed_m_s").value, "0.02");
+}
+
+TEST(ExperimentErrors, TactileFormatIsNpyOrCsv) {
+  EXPECT_THAT(problems("seed: 1\noutput: {tactile_format: png}\n"),
+              ElementsAre("x.yaml:2:26: output.tactile_format: 'png' is not a tactile format; allowed: npy, csv"));
+  EXPECT_THAT(problems("seed: 1\noutput: {tactile_format: csv}\n"), testing::IsEmpty());
 }
 
 TEST(ExplorationSection, UnknownKeysAndRangesAreLocated) {
