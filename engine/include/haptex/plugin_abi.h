@@ -26,7 +26,7 @@
 extern "C" {
 #endif
 
-#define HAPTEX_PLUGIN_ABI_VERSION 5u
+#define HAPTEX_PLUGIN_ABI_VERSION 6u
 #define HAPTEX_PLUGIN_ENTRY_SYMBOL "haptex_plugin_entry"
 
 #define HAPTEX_NUM_FINGERS 2
@@ -163,6 +163,9 @@ typedef struct haptex_rng {
   uint64_t (*next_u64)(void* context);
   double (*uniform01)(void* context); /* [0, 1) */
   double (*normal)(void* context);    /* standard normal */
+  /* `count` standard normal draws into out[0..count), the same values as `count` calls of
+   * normal() (one call through the table instead of one per draw). */
+  void (*normal_fill)(void* context, double* out, int32_t count);
 } haptex_rng;
 
 /* ---------------------------------------------------------------- per-kind step I/O */

@@ -851,14 +851,20 @@ class ArrayModel {
   // element when noise_Pa > 0 and never otherwise.
   template <class NormalFn>
   void measure(const double* true_Pa, double* measured_Pa, NormalFn&& normal) const {
+    measure_batch(true_Pa, measured_Pa, [&normal](double* z, int n) {
+      for (int i = 0; i < n; ++i) z[i] = normal();
+    });
+  }
+  // The same with the draws taken in one batch: fill(z, n) writes n standard normal draws (the
+  // host's haptex_rng::normal_fill). Called once, when noise_Pa > 0.
+  template <class FillFn>
+  void measure_batch(const double* true_Pa, double* measured_Pa, FillFn&& fill) const {
     const int ne = elements();
     const double top = c_.saturation_Pa - lsb_;  // largest code of the bipolar converter
     // the draws first, in element order (the same stream as one draw per element in the loop);
     // the arithmetic below then has no call in it
     double* z = noise_.data();
-    if (c_.noise_Pa > 0.0) {
-      for (int i = 0; i < ne; ++i) z[i] = normal();
-    }
+    if (c_.noise_Pa > 0.0) fill(z, ne);
     for (int i = 0; i < ne; ++i) {
       double x = c_.gain * true_Pa[i];
       if (c_.noise_Pa > 0.0) x += c_.noise_Pa * z[i];

@@ -198,7 +198,8 @@ class TactileArraySensor : public haptex::plugin::Sensor {
     const int ne = model.elements();
     model.render(frame.pressure_true_Pa);
     const haptex_rng& rng = input.rng;
-    model.measure(frame.pressure_true_Pa, frame.pressure_Pa, [&rng] { return rng.normal(rng.context); });
+    model.measure_batch(frame.pressure_true_Pa, frame.pressure_Pa,
+                        [&rng](double* z, int n) { rng.normal_fill(rng.context, z, n); });
     // elements beyond rows·cols are unused: NaN (a block copy, not 2 × 192 scalar stores)
     const size_t tail = sizeof(double) * static_cast<size_t>(HAPTEX_MAX_TACTILE_ELEMENTS - ne);
     std::memcpy(frame.pressure_Pa + ne, nan_block_.data(), tail);

@@ -134,7 +134,10 @@ struct TestRng {
     const double u1 = 1.0 - uniform(c), u2 = uniform(c);
     return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2);
   }
-  haptex_rng stream() { return haptex_rng{this, &next, &uniform, &normal}; }
+  static void normal_fill(void* c, double* out, int32_t n) {
+    for (int32_t i = 0; i < n; ++i) out[i] = normal(c);
+  }
+  haptex_rng stream() { return haptex_rng{this, &next, &uniform, &normal, &normal_fill}; }
 };
 
 struct Ball {
