@@ -303,6 +303,13 @@ typedef struct haptex_shape_query {
   /* Signed distance (m) from a point given in the object frame O to the object's true surface:
    * negative inside, positive outside. z is out of the hand plane (z = 0 is the plane). */
   double (*signed_distance_m)(void* context, double x_O_m, double y_O_m, double z_O_m);
+  /* Exact gap (m) along the horizontal ray from (x, y, z) in the direction (nx, ny, 0) (a unit
+   * vector in O): the first surface met going along +n from a point outside (> 0), or going back
+   * along −n from a point inside (< 0); +inf when nothing is met within max_gap_m from outside.
+   * The root tactile_model.hpp's ray_gap_m finds by marching on signed_distance_m, in closed form
+   * (one call instead of about three). NULL: not provided; march on signed_distance_m. */
+  double (*ray_gap_m)(void* context, double x_O_m, double y_O_m, double z_O_m, double nx_O, double ny_O,
+                      double max_gap_m);
 } haptex_shape_query;
 
 /* Sensor: world view + shape query in, measurements out (channels and tactile frames). */

@@ -380,6 +380,17 @@ class PadRays {
     return ray_gap_m(sdf, px_[i], py_[i], v, nx_[i], ny_[i], max_gap_m, cutoff_m);
   }
 
+  // The gap at sub-grid cell (iu, iv) from an exact ray query, ray_gap(px, py, pz, nx, ny) with
+  // the cell's pad point and outward normal in O (haptex_shape_query::ray_gap_m); +inf off the pad.
+  template <class RayGap>
+  double gap_by_query_m(RayGap&& ray_gap, int iu, int iv) const {
+    const size_t i = static_cast<size_t>(iu);
+    const double v = v_[static_cast<size_t>(iv)];
+    if (!on_pad_[i] || std::abs(v) > half_depth_m_) return kInf;
+    ray(i);
+    return ray_gap(px_[i], py_[i], v, nx_[i], ny_[i]);
+  }
+
   // The signed distance sdf(p) at the pad point of cell (iu, iv), +inf off the pad: the first
   // evaluation gap_m makes, which gap_from_m then continues from.
   template <class Sdf>

@@ -183,6 +183,14 @@ class ObjectDistanceField {
   explicit ObjectDistanceField(const ObjectGeometry& geometry);
   // Identical to signed_distance_m(geometry, x_O, y_O, z_O) up to rounding (with the hulls added).
   double signed_distance_m(double x_O, double y_O, double z_O) const;
+  // Exact gap (m) along the horizontal ray p + t·(nx, ny, 0) from p = (x_O, y_O, z_O), n a unit
+  // vector in O: the first surface met going along +n from a point outside (t > 0), or going back
+  // along −n from a point inside (t < 0: the start of the stretch of the ray, through p, that
+  // lies inside the union); +inf when the ray from outside meets nothing within max_gap_m. The
+  // same root as haptex::tactile::ray_gap_m's marching on signed_distance_m, without marching:
+  // each part's stretch of the ray in closed form (sphere and cylinder: a quadratic; box and
+  // convex hull: the slabs of their faces), then the union's. Allocation free.
+  double ray_gap_m(double x_O, double y_O, double z_O, double nx_O, double ny_O, double max_gap_m) const;
 
  private:
   struct Part {

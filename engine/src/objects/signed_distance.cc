@@ -108,4 +108,122 @@ double ObjectDistanceField::signed_distance_m(double x_O, double y_O, double z_O
   return d;
 }
 
+namespace {
+
+// The stretch [t_in, t_out] of the ray q + t·d (q in the part frame P, d = (dx, dy, 0) unit) that
+// lies inside the part; false when the ray misses it (or only touches it).
+bool part_ray_interval(const PrimitiveConfig& part, const ConvexHullShape* hull, double qx, double qy, double qz,
+                       double dx, double dy, double& t_in, double& t_out) {
+  switch (part.kind) {
+    case PrimitiveKind::sphere:
+    case PrimitiveKind::cylinder: {
+      // |q + t d|² = R², with q's z counted for a sphere (the ray stays at height qz)
+      if (part.kind == PrimitiveKind::cylinder && std::abs(qz) > part.half_depth_m) return false;
+      const double z2 = part.kind == PrimitiveKind::sphere ? qz * qz : 0.0;
+      const double b = qx * dx + qy * dy;
+      const double c = qx * qx + qy * qy + z2 - part.radius_m * part.radius_m;
+      const double disc = b * b - c;
+      if (!(disc > 0.0)) return false;
+      const double root = std::sqrt(disc);
+      t_in = -b - root;
+      t_out = -b + root;
+      return true;
+    }
+    case PrimitiveKind::box: {
+      if (std::abs(qz) > part.half_depth_m) return false;
+      t_in = -std::numeric_limits<double>::infinity();
+      t_out = std::numeric_limits<double>::infinity();
+      const double q[2] = {qx, qy}, d[2] = {dx, dy}, e[2] = {part.half_extents_m.x, part.half_extents_m.y};
+      for (int k = 0; k < 2; ++k) {
+        if (d[k] == 0.0) {
+          if (std::abs(q[k]) > e[k]) return false;
+          continue;
+        }
+        double a = (-e[k] - q[k]) / d[k], b = (e[k] - q[k]) / d[k];
+        if (a > b) std::swap(a, b);
+        t_in = std::max(t_in, a);
+        t_out = std::min(t_out, b);
+      }
+      return t_in < t_out;
+    }
+    case PrimitiveKind::convex_hull: {
+      if (hull == nullptr || hull->empty()) return false;
+      t_in = -std::numeric_limits<double>::infinity();
+      t_out = std::numeric_limits<double>::infinity();
+      for (size_t f = 0; f < hull->offset.size(); ++f) {
+        // n·(q + t d) − offset ≤ 0 inside
+        const double a = hull->nx[f] * qx + hull->ny[f] * qy + hull->nz[f] * qz - hull->offset[f];
+        const double b = hull->nx[f] * dx + hull->ny[f] * dy;
+        if (b == 0.0) {
+          if (a > 0.0) return false;
+          continue;
+        }
+        const double t = -a / b;
+        if (b > 0.0)
+          t_out = std::min(t_out, t);
+        else
+          t_in = std::max(t_in, t);
+        if (!(t_in < t_out)) return false;
+      }
+      return t_in < t_out;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+double ObjectDistanceField::ray_gap_m(double x_O, double y_O, double z_O, double nx_O, double ny_O,
+                                      double max_gap_m) const {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  // part k's stretch of the ray, in the part frame: p_P = R(−θ)(p_O − p_OP), d_P = R(−θ) d_O
+  auto interval = [&](size_t k, double& t_in, double& t_out) {
+    const Part& p = parts_[k];
+    const double c = p.cos_theta, s = p.sin_theta;
+    const double rx = x_O - p.config.X_OP.x_m, ry = y_O - p.config.X_OP.y_m;
+    return part_ray_interval(p.config, p.hull >= 0 ? &hulls_[static_cast<size_t>(p.hull)] : nullptr, c * rx + s * ry,
+                             -s * rx + c * ry, z_O, c * nx_O + s * ny_O, -s * nx_O + c * ny_O, t_in, t_out);
+  };
+  constexpr size_t kKept = 64;  // stretches kept for the union below; more parts are recomputed
+  double kept_in[kKept], kept_out[kKept];
+  double first_entry = kInf;  // nearest entry ahead (t > 0) into any part
+  double start = 0.0;         // inside: where the union's stretch through p begins (≤ 0)
+  bool inside = false;
+  for (size_t k = 0; k < parts_.size(); ++k) {
+    double a = kInf, b = -kInf;
+    if (interval(k, a, b)) {
+      if (a > 0.0) {
+        first_entry = std::min(first_entry, a);
+      } else if (b >= 0.0) {
+        inside = true;
+        start = std::min(start, a);
+      }
+    }
+    if (k < kKept) {
+      kept_in[k] = a;
+      kept_out[k] = b;
+    }
+  }
+  if (!inside) return first_entry > max_gap_m ? kInf : first_entry;
+  // going back from p: a part whose stretch overlaps the one found so far extends it (the union
+  // of overlapping stretches is one), until none does
+  for (bool grown = true; grown;) {
+    grown = false;
+    for (size_t k = 0; k < parts_.size(); ++k) {
+      double a = kInf, b = -kInf;
+      if (k < kKept) {
+        a = kept_in[k];
+        b = kept_out[k];
+      } else if (!interval(k, a, b)) {
+        continue;
+      }
+      if (a < start && b >= start) {
+        start = a;
+        grown = true;
+      }
+    }
+  }
+  return start;
+}
+
 }  // namespace haptex

@@ -13,6 +13,11 @@ constexpr uint64_t kFirstSensorStream = 100;
 double query_signed_distance(void* context, double x_O_m, double y_O_m, double z_O_m) {
   return static_cast<const ObjectDistanceField*>(context)->signed_distance_m(x_O_m, y_O_m, z_O_m);
 }
+
+double query_ray_gap(void* context, double x_O_m, double y_O_m, double z_O_m, double nx_O, double ny_O,
+                     double max_gap_m) {
+  return static_cast<const ObjectDistanceField*>(context)->ray_gap_m(x_O_m, y_O_m, z_O_m, nx_O, ny_O, max_gap_m);
+}
 }  // namespace
 
 SensorSet::SensorSet(const ExperimentConfig& config, const PluginRegistry& registry,
@@ -56,6 +61,7 @@ std::string SensorSet::sense(const haptex_world_view& view) {
     input.rng = s.rng->c_handle();
     input.object_shape.context = distance_field_.get();
     input.object_shape.signed_distance_m = &query_signed_distance;
+    input.object_shape.ray_gap_m = &query_ray_gap;
     haptex_sensor_output& output = *s.output;
     output.num_tactile = 0;
     const std::string error = s.instance.step(&input, &output);

@@ -184,8 +184,17 @@ class TactileArraySensor : public haptex::plugin::Sensor {
       auto sdf = [&q](double x, double y, double z) { return q.signed_distance_m(q.context, x, y, z); };
       if (std::isnan(sdf(X_OT.x_m, X_OT.y_m, 0.0)))
         throw std::runtime_error("haptex.sensor.tactile_array: the object's shape query returned NaN");
-      auto gap = [&](int iu, int iv, double cutoff_m) { return tip.rays.gap_m(sdf, iu, iv, kMaxGap_m, cutoff_m); };
-      solution = tip.model.solve(gap, normal_force_N, tip.seeds.data(), num_seeds);
+      if (q.ray_gap_m != nullptr) {
+        // the host's exact ray query: one call per cell instead of marching on the distance
+        auto ray_gap = [&q](double px, double py, double pz, double nx, double ny) {
+          return q.ray_gap_m(q.context, px, py, pz, nx, ny, kMaxGap_m);
+        };
+        auto gap = [&](int iu, int iv, double /*cutoff_m*/) { return tip.rays.gap_by_query_m(ray_gap, iu, iv); };
+        solution = tip.model.solve(gap, normal_force_N, tip.seeds.data(), num_seeds);
+      } else {
+        auto gap = [&](int iu, int iv, double cutoff_m) { return tip.rays.gap_m(sdf, iu, iv, kMaxGap_m, cutoff_m); };
+        solution = tip.model.solve(gap, normal_force_N, tip.seeds.data(), num_seeds);
+      }
       if (solution.status == tac::ContactSolution::Status::ok && solution.min_gap_m > kPadTolerance_m) {
         tip.model.clear();  // the pad is nowhere near the surface: nothing to press on
         solution.status = tac::ContactSolution::Status::no_surface;

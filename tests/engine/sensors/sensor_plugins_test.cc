@@ -12,9 +12,11 @@
 #include <dlfcn.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <new>
 #include <memory>
@@ -145,6 +147,17 @@ struct Ball {
   static double sdf(void* c, double x, double y, double z) {
     return std::sqrt(x * x + y * y + z * z) - static_cast<Ball*>(c)->radius_m;
   }
+  // the exact ray query (haptex_shape_query::ray_gap_m) of the ball: |p + t n| = R
+  static double ray_gap(void* c, double x, double y, double z, double nx, double ny, double max_gap_m) {
+    const double R = static_cast<Ball*>(c)->radius_m;
+    const double b = x * nx + y * ny, q = x * x + y * y + z * z - R * R, disc = b * b - q;
+    if (q > 0.0) {  // outside: the entry ahead
+      if (!(disc > 0.0) || -b - std::sqrt(disc) < 0.0) return std::numeric_limits<double>::infinity();
+      const double t = -b - std::sqrt(disc);
+      return t > max_gap_m ? std::numeric_limits<double>::infinity() : t;
+    }
+    return -b - std::sqrt(disc);  // inside: back along −n to the surface
+  }
 };
 
 // ---------------------------------------------------------------- the scene
@@ -203,8 +216,9 @@ struct Scene {
     add(HAPTEX_FINGER_RIGHT, {cx + kRoundTip_m * nx, cy + kRoundTip_m * ny}, {nx, ny}, 0.0);
   }
 
-  haptex_sensor_input input() {
-    return haptex_sensor_input{&view, rng.stream(), haptex_shape_query{&ball, &Ball::sdf}};
+  haptex_sensor_input input(bool with_ray_query = false) {
+    return haptex_sensor_input{&view, rng.stream(),
+                               haptex_shape_query{&ball, &Ball::sdf, with_ray_query ? &Ball::ray_gap : nullptr}};
   }
 };
 
@@ -264,6 +278,35 @@ TEST_F(TactilePlugin, DefaultsGiveTheContactForceAndLocation) {
     const double h = 0.002 / 3.0;
     const double expected = std::sqrt(kForce_N / (kPi * 1.5e9 * kBall_m)) - (u == 0.0 ? h * h / (4.0 * kBall_m) : 0.0);
     EXPECT_NEAR(sensor.channel("left_tactile_indentation_m"), expected, u == 0.0 ? 0.01 * 52.6e-6 : h * h / (4.0 * kBall_m));
+  }
+}
+
+// With the host's exact ray query the plugin takes one call per sub-grid cell instead of
+// marching on the distance; the images are the same to within the marching's tolerance (1e-9 m
+// of gap, 1.5 Pa of pressure at k_w = 1.5e9 Pa/m), and the same noise is drawn.
+TEST_F(TactilePlugin, ExactRayQueryGivesTheMarchedImages) {
+  const ParamSet params(*lib.descriptor);
+  for (double u : {0.0, 1.3e-3, -0.7e-3}) {
+    Instance marched(lib.descriptor, params), exact(lib.descriptor, params);
+    ASSERT_TRUE(marched.handle && exact.handle);
+    Scene a(u, -u), b(u, -u);
+    ASSERT_EQ(lib.descriptor->reset(marched.handle, &a.view, &marched.error), HAPTEX_OK);
+    ASSERT_EQ(lib.descriptor->reset(exact.handle, &b.view, &exact.error), HAPTEX_OK);
+    haptex_sensor_output out_a{}, out_b{};
+    const haptex_sensor_input in_a = a.input(false), in_b = b.input(true);
+    ASSERT_EQ(lib.descriptor->step(marched.handle, &in_a, &out_a, &marched.error), HAPTEX_OK);
+    ASSERT_EQ(lib.descriptor->step(exact.handle, &in_b, &out_b, &exact.error), HAPTEX_OK);
+    ASSERT_EQ(out_a.num_tactile, 2);
+    ASSERT_EQ(out_b.num_tactile, 2);
+    for (int f = 0; f < 2; ++f) {
+      const haptex_tactile_frame &fa = out_a.tactile[f], &fb = out_b.tactile[f];
+      double peak = 0.0;
+      for (int i = 0; i < 64; ++i) peak = std::max(peak, fa.pressure_true_Pa[i]);
+      ASSERT_GT(peak, 1e3);
+      for (int i = 0; i < 64; ++i) EXPECT_NEAR(fb.pressure_true_Pa[i], fa.pressure_true_Pa[i], 2.0) << "finger " << f << " element " << i;
+      EXPECT_NEAR(image_sum_N(fb, true), image_sum_N(fa, true), 1e-9);
+      EXPECT_NEAR(fb.centroid_u_m, fa.centroid_u_m, 1e-6);
+    }
   }
 }
 
