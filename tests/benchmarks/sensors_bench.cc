@@ -12,7 +12,8 @@
 //  - BM_TactileImageRidge: the same on the ridge ball's exact distance field (ObjectDistanceField),
 //    the pad straddling the ridge's edge.
 //  - BM_TactilePluginStep / BM_FingertipForcePluginStep: one host step of the plugins (both
-//    fingers: two arrays, two force sensors), loaded with dlopen from HAPTEX_PLUGIN_DIR.
+//    fingers: two arrays, two force sensors), loaded with dlopen from HAPTEX_PLUGIN_DIR; the
+//    tactile one with the exact ray query the host provides, and (…Marching) without it.
 // Measured (CPU time, medians of 9, 2-core VM shared with other builds, load ≈ 3–5), defaults:
 //   BM_TactileImage/3 2.7 µs (noise-free 1.9 µs; the 64 host normal() draws are ~0.8 µs),
 //   /2 2.0 µs, /4 3.6 µs, /8 10 µs; BM_TactileImageRidge/3 4.1 µs;
@@ -53,6 +54,17 @@ struct Ball {
   double radius_m = kBall_m;
   static double sdf(void* c, double x, double y, double z) {
     return std::sqrt(x * x + y * y + z * z) - static_cast<Ball*>(c)->radius_m;
+  }
+  // the exact ray query (haptex_shape_query::ray_gap_m), as the host's ObjectDistanceField gives it
+  static double ray_gap(void* c, double x, double y, double z, double nx, double ny, double max_gap_m) {
+    const double R = static_cast<Ball*>(c)->radius_m;
+    const double b = x * nx + y * ny, q = x * x + y * y + z * z - R * R, disc = b * b - q;
+    if (q > 0.0) {
+      if (!(disc > 0.0) || -b - std::sqrt(disc) < 0.0) return tac::kInf;
+      const double t = -b - std::sqrt(disc);
+      return t > max_gap_m ? tac::kInf : t;
+    }
+    return -b - std::sqrt(disc);
   }
 };
 
@@ -160,7 +172,7 @@ haptex_world_view scene() {
   return v;
 }
 
-void run_plugin(benchmark::State& state, const char* file, const char* name) {
+void run_plugin(benchmark::State& state, const char* file, const char* name, bool ray_query = true) {
   const std::string path = std::string(HAPTEX_PLUGIN_DIR) + "/" + file;
   void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) {
@@ -190,7 +202,8 @@ void run_plugin(benchmark::State& state, const char* file, const char* name) {
   haptex_world_view view = scene();
   Ball ball;
   haptex::Rng rng(7);
-  const haptex_sensor_input in{&view, rng.c_handle(), haptex_shape_query{&ball, &Ball::sdf}};
+  const haptex_sensor_input in{&view, rng.c_handle(),
+                               haptex_shape_query{&ball, &Ball::sdf, ray_query ? &Ball::ray_gap : nullptr}};
   d->reset(instance, &view, &error);
   auto* out = new haptex_sensor_output{};
   for (auto _ : state) {
@@ -209,6 +222,12 @@ void BM_TactilePluginStep(benchmark::State& state) {
   run_plugin(state, "tactile_array.so", "haptex.sensor.tactile_array");
 }
 BENCHMARK(BM_TactilePluginStep)->Unit(benchmark::kMicrosecond);
+
+// the same without the host's exact ray query: the plugin marches on the signed distance
+void BM_TactilePluginStepMarching(benchmark::State& state) {
+  run_plugin(state, "tactile_array.so", "haptex.sensor.tactile_array", false);
+}
+BENCHMARK(BM_TactilePluginStepMarching)->Unit(benchmark::kMicrosecond);
 
 void BM_FingertipForcePluginStep(benchmark::State& state) {
   run_plugin(state, "fingertip_force.so", "haptex.sensor.fingertip_force");

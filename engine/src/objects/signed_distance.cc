@@ -112,7 +112,7 @@ namespace {
 
 // The stretch [t_in, t_out] of the ray q + t·d (q in the part frame P, d = (dx, dy, 0) unit) that
 // lies inside the part; false when the ray misses it (or only touches it).
-bool part_ray_interval(const PrimitiveConfig& part, const ConvexHullShape* hull, double qx, double qy, double qz,
+inline bool part_ray_interval(const PrimitiveConfig& part, const ConvexHullShape* hull, double qx, double qy, double qz,
                        double dx, double dy, double& t_in, double& t_out) {
   switch (part.kind) {
     case PrimitiveKind::sphere:
@@ -205,6 +205,7 @@ double ObjectDistanceField::ray_gap_m(double x_O, double y_O, double z_O, double
     }
   }
   if (!inside) return first_entry > max_gap_m ? kInf : first_entry;
+  if (parts_.size() == 1) return start;
   // going back from p: a part whose stretch overlaps the one found so far extends it (the union
   // of overlapping stretches is one), until none does
   for (bool grown = true; grown;) {

@@ -54,6 +54,11 @@ PadContactTruth PadContactScorer::operator()(const ObjectDistanceField& field, c
   // the pad is nowhere near: skip the scan (the distance from its centre bounds every ray's gap)
   if (field.signed_distance_m(X_OT.x_m, X_OT.y_m, 0.0) > u_max + max_gap_m) return out;
   auto sdf = [&field](double x, double y, double z) { return field.signed_distance_m(x, y, z); };
+  // each ray's gap from the field's exact ray query (one call; marching took about three, and
+  // crept along walls)
+  auto ray_gap = [&field, max_gap_m](double px, double py, double pz, double nx, double ny) {
+    return field.ray_gap_m(px, py, pz, nx, ny, max_gap_m);
+  };
 
   double w_sum = 0.0, wu_sum = 0.0, deepest = -tac::kInf;
   int first_in = -1, last_in = -1, best = -1;
@@ -75,7 +80,7 @@ PadContactTruth PadContactScorer::operator()(const ObjectDistanceField& field, c
       } while (i < n && grid_u[static_cast<size_t>(i)] - u_i < reach);
       continue;
     }
-    const double g = rays.gap_from_m(sdf, i, 0, f0, max_gap_m);
+    const double g = rays.gap_by_query_m(ray_gap, i, 0);
     if (g < 0.0) {
       w_sum += -g;
       wu_sum += -g * grid_u[static_cast<size_t>(i)];
@@ -98,7 +103,7 @@ PadContactTruth PadContactScorer::operator()(const ObjectDistanceField& field, c
   // closest point
   std::vector<double>& gaps = gaps_;
   for (int i = 0; i < n; ++i) {
-    const double g = rays.gap_m(sdf, i, 0, max_gap_m);
+    const double g = rays.gap_by_query_m(ray_gap, i, 0);
     gaps[static_cast<size_t>(i)] = g;
     if (!std::isfinite(g)) continue;
     if (best < 0 || g < gaps[static_cast<size_t>(best)]) best = i;

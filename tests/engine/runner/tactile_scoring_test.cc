@@ -99,8 +99,9 @@ TEST(TruePadContact, NearButNotTouchingGivesTheClosestPointAndFarGivesNone) {
   EXPECT_TRUE(std::isnan(far.u_m));
 }
 
-// The previous true_pad_contact, which marched every ray: the skipping scan must give the same
-// bits (the overlap's sums run over the same rays in the same order).
+// The previous true_pad_contact, which traced every ray (with the field's exact ray query, as
+// the scorer does): the skipping scan must give the same bits (the overlap's sums run over the
+// same rays in the same order).
 PadContactTruth full_scan_pad_contact(const ObjectDistanceField& field, const haptex_finger_state& finger,
                                       const haptex_pose2& X_WO, double resolution_m = 2.5e-5,
                                       double max_gap_m = 1e-3) {
@@ -118,12 +119,14 @@ PadContactTruth full_scan_pad_contact(const ObjectDistanceField& field, const ha
                                               {finger.X_WT.x_m, finger.X_WT.y_m, finger.X_WT.theta_rad});
   rays.set_pose(X_OT);
   if (field.signed_distance_m(X_OT.x_m, X_OT.y_m, 0.0) > u_max + max_gap_m) return out;
-  auto sdf = [&field](double x, double y, double z) { return field.signed_distance_m(x, y, z); };
   double w_sum = 0.0, wu_sum = 0.0, deepest = -tac::kInf;
   int first_in = -1, last_in = -1, best = -1;
+  auto ray_gap = [&field, max_gap_m](double px, double py, double pz, double nx, double ny) {
+    return field.ray_gap_m(px, py, pz, nx, ny, max_gap_m);
+  };
   std::vector<double> gaps(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) {
-    const double g = rays.gap_m(sdf, i, 0, max_gap_m);
+    const double g = rays.gap_by_query_m(ray_gap, i, 0);
     gaps[static_cast<size_t>(i)] = g;
     if (!std::isfinite(g)) continue;
     if (best < 0 || g < gaps[static_cast<size_t>(best)]) best = i;
