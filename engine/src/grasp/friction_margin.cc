@@ -29,6 +29,7 @@ struct LpOutcome {
   bool feasible = false;
   bool has_forces = true;  // false: feasibility inferred from a solved point, forces not known
   std::array<ContactForce2, kMaxGraspContacts> forces{};
+  double infeasibility = 0.0;  // the phase-1 optimum (N): 0 when feasible, growing with δ past δ*
 };
 
 // feasibility at erosion δ: variables [c+_i, c−_i]_i, (surplus_i), (slack_i). With f_min = 0
@@ -75,6 +76,7 @@ LpOutcome feasible_at(const LpProblem& p, double delta_rad) {
   const SimplexResult r = find_nonnegative_solution(A, b, &x);
   LpOutcome out;
   out.feasible = r.feasible;
+  out.infeasibility = r.infeasibility;
   if (r.feasible) {
     for (Eigen::Index i = 0; i < k; ++i) {
       const double c_plus = x(2 * i);
@@ -146,6 +148,9 @@ FrictionMargin friction_margin(std::span<const GraspContact> contacts, const Obj
   double known_feasible_rad = -kInf;  // largest δ solved feasible, with its outcome
   LpOutcome known_feasible_outcome;
   double known_infeasible_rad = kInf;  // smallest δ solved infeasible
+  // the two smallest δ solved infeasible and their phase-1 infeasibility (for the prediction)
+  double infeasible_rad[2] = {kInf, kInf}, infeasible_h[2] = {0.0, 0.0};
+  int num_infeasible = 0;
   auto solve = [&](double delta_rad) {
     LpOutcome o;
     if (delta_rad == known_feasible_rad) return known_feasible_outcome;
@@ -162,6 +167,14 @@ FrictionMargin friction_margin(std::span<const GraspContact> contacts, const Obj
       known_feasible_outcome = o;
     } else {
       known_infeasible_rad = delta_rad;
+      // (the two smallest infeasible points, for the prediction below)
+      if (num_infeasible == 0 || delta_rad < infeasible_rad[0]) {
+        infeasible_rad[1] = infeasible_rad[0];
+        infeasible_h[1] = infeasible_h[0];
+        infeasible_rad[0] = delta_rad;
+        infeasible_h[0] = o.infeasibility;
+        num_infeasible = std::min(num_infeasible + 1, 2);
+      }
     }
     return o;
   };
@@ -205,8 +218,39 @@ FrictionMargin friction_margin(std::span<const GraspContact> contacts, const Obj
     hi_rad = 0.0;
   }
 
+  // Prediction, then the bisection. The phase-1 infeasibility h(δ) of the LP is 0 up to δ* and
+  // grows about linearly past it, so the secant through the two smallest infeasible points
+  // predicts δ*. The bisection's final cell around the prediction (its midpoints computed as the
+  // bisection computes them) is solved at both ends: when its lower end is feasible and its upper
+  // end infeasible, the bisection below decides every one of its points from those two (the
+  // known-point rule above) and ends in that cell, so the answer is the plain bisection's, bit
+  // for bit; a wrong prediction only adds its LPs, and its infeasible end feeds the next secant.
+  // (11 LPs per margin instead of about 18 in the ridge exploration.)
+  int predictions = 0;
+  double predicted_from = kInf;  // the smallest infeasible point the last prediction used
+  auto predict = [&]() {
+    while (options.predict && predictions < 6 && num_infeasible == 2 && infeasible_rad[0] != predicted_from) {
+      const double d0 = infeasible_rad[0], d1 = infeasible_rad[1], h0 = infeasible_h[0], h1 = infeasible_h[1];
+      predicted_from = d0;
+      ++predictions;
+      if (!(h1 > h0) || !(h0 > 0.0) || !(d1 > d0)) return;
+      const double predicted = d0 - h0 * (d1 - d0) / (h1 - h0);
+      if (!(predicted > lo_rad && predicted < hi_rad)) return;
+      double a = lo_rad, b = hi_rad;  // the bisection's path to `predicted`
+      while (b - a > options.tolerance_rad) {
+        const double mid = 0.5 * (a + b);
+        if (mid <= a || mid >= b) break;
+        (mid < predicted ? a : b) = mid;
+      }
+      if (!solve(a).feasible) continue;  // δ* below the cell: a new, closer infeasible point
+      solve(b);                          // infeasible: the cell holds δ*; feasible: δ* lies above it
+      return;
+    }
+  };
+
   // bisect on δ, keeping the forces of the feasible end
   while (hi_rad - lo_rad > options.tolerance_rad) {
+    predict();
     const double mid_rad = 0.5 * (lo_rad + hi_rad);
     if (mid_rad <= lo_rad || mid_rad >= hi_rad) break;  // bracket at rounding level
     const LpOutcome at_mid = solve(mid_rad);

@@ -68,6 +68,11 @@ struct FrictionMarginOptions {
   // optional warm start (read, then overwritten with this call's bracket); use it only with a
   // tolerance well above 1e-11 rad (see FrictionMarginWarmStart)
   FrictionMarginWarmStart* warm_start = nullptr;
+  // Predict δ* by the secant of the LP's phase-1 infeasibility and solve the bisection's final
+  // cell around the prediction first (friction_margin.cc): the same answer, forces and bracket,
+  // bit for bit, as the plain bisection (false), in fewer LPs (11 instead of about 18 per margin
+  // in the ridge exploration).
+  bool predict = true;
 };
 
 struct FrictionMargin {

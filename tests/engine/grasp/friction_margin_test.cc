@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <random>
 #include <vector>
@@ -284,7 +285,9 @@ namespace {
 // The exploration warm-starts each grasp's bisection from the previous call's bracket
 // (FrictionMarginWarmStart). Along random walks of 2- and 3-contact grasps on the 23 mm ball (two
 // tips; a tip and the palm with a pushing finger) at the exploration's tolerance, warm-started
-// answers equal the cold ones bit for bit: margin, μ_req, feasibility and every force.
+// answers equal the cold ones bit for bit: margin, μ_req, feasibility and every force. Both use
+// the secant prediction (FrictionMarginOptions::predict); both equal the plain bisection too,
+// which solves more LPs.
 TEST(FrictionMarginWarmStart, GivesTheColdAnswerBitForBitAlongMovingGrasps) {
   std::mt19937_64 rng(7);
   std::normal_distribution<double> step(0.0, 1.0);
@@ -292,7 +295,8 @@ TEST(FrictionMarginWarmStart, GivesTheColdAnswerBitForBitAlongMovingGrasps) {
   const Vec2 c{0.0, 0.05};
   double a0 = 0.0, a1 = kPi, push = 0.3, tilt = 0.0;
   FrictionMarginWarmStart warm[2];
-  int differing = 0, used = 0;
+  int differing = 0, differing_from_plain = 0, used = 0;
+  double plain_lps = 0.0, predicted_lps = 0.0;
   for (int i = 0; i < 2000; ++i) {
     a0 += 0.002 * step(rng);
     a1 += 0.002 * step(rng);
@@ -316,19 +320,32 @@ TEST(FrictionMarginWarmStart, GivesTheColdAnswerBitForBitAlongMovingGrasps) {
     o.p_WR_m = c;
     o.rho_m = r;
     o.tolerance_rad = 1e-6;  // as the exploration runner
+    FrictionMarginOptions plain_options = o;
+    plain_options.predict = false;
+    const FrictionMargin plain = friction_margin(cs, w, plain_options);
     const FrictionMargin cold = friction_margin(cs, w, o);
     used += warm[kind].valid ? 1 : 0;
     o.warm_start = &warm[kind];
     const FrictionMargin hot = friction_margin(cs, w, o);
-    bool same = std::memcmp(&cold.margin_rad, &hot.margin_rad, sizeof(double)) == 0 &&
-                std::memcmp(&cold.mu_required, &hot.mu_required, sizeof(double)) == 0 &&
-                cold.feasible == hot.feasible && cold.valid == hot.valid && cold.forces.size() == hot.forces.size();
-    for (size_t k = 0; same && k < cold.forces.size(); ++k)
-      same = std::memcmp(&cold.forces[k], &hot.forces[k], sizeof(ContactForce2)) == 0;
-    differing += same ? 0 : 1;
+    auto same_answer = [](const FrictionMargin& a, const FrictionMargin& b) {
+      bool same = std::memcmp(&a.margin_rad, &b.margin_rad, sizeof(double)) == 0 &&
+                  std::memcmp(&a.mu_required, &b.mu_required, sizeof(double)) == 0 && a.feasible == b.feasible &&
+                  a.valid == b.valid && a.forces.size() == b.forces.size();
+      for (size_t k = 0; same && k < a.forces.size(); ++k)
+        same = std::memcmp(&a.forces[k], &b.forces[k], sizeof(ContactForce2)) == 0;
+      return same;
+    };
+    differing += same_answer(cold, hot) ? 0 : 1;
+    differing_from_plain += same_answer(cold, plain) ? 0 : 1;
+    plain_lps += plain.lp_solves;
+    predicted_lps += cold.lp_solves;
   }
   EXPECT_EQ(differing, 0);
+  EXPECT_EQ(differing_from_plain, 0);
   EXPECT_GT(used, 1950) << "the warm start was not used";
+  std::printf("LPs per margin: plain bisection %.1f, with the prediction %.1f\n", plain_lps / 2000.0,
+              predicted_lps / 2000.0);
+  EXPECT_LT(predicted_lps, 0.8 * plain_lps);
 }
 
 }  // namespace
