@@ -29,6 +29,9 @@
 // ≤ 1.7 µs per array needs a cheaper normal generator in the host (core/rng) or fewer rays.
 // (valgrind counts memset's rep-stosb per byte: the instruction count went up by ~1 k while the
 // time went down.)
+// Session 7 (ziggurat normals taken in one normal_fill call, the host's exact ray query):
+// BM_TactilePluginStep 2.30 µs for both arrays (…Marching, without the query, 3.60 µs; before the
+// ziggurat 4.63 µs), BM_TactileImage/3 2.07 µs (its per-draw normal() and marching as before).
 #include <benchmark/benchmark.h>
 #include <dlfcn.h>
 

@@ -306,6 +306,8 @@ void read_npy_records(const std::string& path,
       for (size_t k = 0; k < f.count(); ++k) names.push_back(f.name + "[" + std::to_string(k) + "]");
     }
   }
+  if (record_bytes > (16u << 20))
+    throw InputError(path + ": a record of " + std::to_string(record_bytes) + " bytes is implausible (at most 16 MiB)");
   on_header(names);
   std::vector<unsigned char> raw(record_bytes);
   std::vector<double> values(names.size());

@@ -151,6 +151,9 @@ TEST(Npy, MalformedFilesAreRefusedWithTheFileName) {
   expect_refused("fortran.npy", with_header("{'descr': [('a', '<f8')], 'fortran_order': True, 'shape': (0,), }"),
                  "Fortran");
   expect_refused("missing.npy", "\x93NUMPY\x01", "not a .npy file");
+  expect_refused("huge.npy",
+                 with_header("{'descr': [('a', '<f8', (4096, 4096))], 'fortran_order': False, 'shape': (1,), }"),
+                 "implausible");
 }
 
 }  // namespace
