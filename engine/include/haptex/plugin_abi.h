@@ -164,7 +164,8 @@ typedef struct haptex_rng {
   double (*uniform01)(void* context); /* [0, 1) */
   double (*normal)(void* context);    /* standard normal */
   /* `count` standard normal draws into out[0..count), the same values as `count` calls of
-   * normal() (one call through the table instead of one per draw). */
+   * normal() (one call through the table instead of one per draw). Plugins fall back to normal()
+   * when a host leaves it NULL. */
   void (*normal_fill)(void* context, double* out, int32_t count);
 } haptex_rng;
 

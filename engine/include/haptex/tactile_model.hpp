@@ -359,10 +359,13 @@ class PadRays {
 
   // Pose of the tip frame in the object frame, X_OT. A column's ray is computed when a gap of it
   // is first asked for (a contact touches a few of the columns).
-  void set_pose(const Pose2d& X_OT) {
+  void set_pose(const Pose2d& X_OT) { set_pose(X_OT, std::cos(X_OT.theta_rad), std::sin(X_OT.theta_rad)); }
+  // The same with cos and sin of X_OT.theta_rad given (a caller that has them from its own
+  // rotations saves the trigonometry).
+  void set_pose(const Pose2d& X_OT, double cos_theta, double sin_theta) {
     pose_ = X_OT;
-    cos_ = std::cos(X_OT.theta_rad);
-    sin_ = std::sin(X_OT.theta_rad);
+    cos_ = cos_theta;
+    sin_ = sin_theta;
     if (++epoch_ == 0) {  // (wrapped: forget every column)
       std::fill(column_epoch_.begin(), column_epoch_.end(), 0u);
       epoch_ = 1;

@@ -177,48 +177,37 @@ double ObjectDistanceField::ray_gap_m(double x_O, double y_O, double z_O, double
                                       double max_gap_m) const {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   // part k's stretch of the ray, in the part frame: p_P = R(−θ)(p_O − p_OP), d_P = R(−θ) d_O
-  auto interval = [&](size_t k, double& t_in, double& t_out) {
-    const Part& p = parts_[k];
-    const double c = p.cos_theta, s = p.sin_theta;
+  auto interval = [this, x_O, y_O, z_O, nx_O, ny_O](const Part& p, double& t_in, double& t_out) {
     const double rx = x_O - p.config.X_OP.x_m, ry = y_O - p.config.X_OP.y_m;
-    return part_ray_interval(p.config, p.hull >= 0 ? &hulls_[static_cast<size_t>(p.hull)] : nullptr, c * rx + s * ry,
-                             -s * rx + c * ry, z_O, c * nx_O + s * ny_O, -s * nx_O + c * ny_O, t_in, t_out);
+    const ConvexHullShape* hull = p.hull >= 0 ? &hulls_[static_cast<size_t>(p.hull)] : nullptr;
+    if (p.config.kind == PrimitiveKind::sphere || p.config.kind == PrimitiveKind::cylinder)  // (round about z)
+      return part_ray_interval(p.config, hull, rx, ry, z_O, nx_O, ny_O, t_in, t_out);
+    const double c = p.cos_theta, s = p.sin_theta;
+    return part_ray_interval(p.config, hull, c * rx + s * ry, -s * rx + c * ry, z_O, c * nx_O + s * ny_O,
+                             -s * nx_O + c * ny_O, t_in, t_out);
   };
-  constexpr size_t kKept = 64;  // stretches kept for the union below; more parts are recomputed
-  double kept_in[kKept], kept_out[kKept];
   double first_entry = kInf;  // nearest entry ahead (t > 0) into any part
   double start = 0.0;         // inside: where the union's stretch through p begins (≤ 0)
   bool inside = false;
-  for (size_t k = 0; k < parts_.size(); ++k) {
-    double a = kInf, b = -kInf;
-    if (interval(k, a, b)) {
-      if (a > 0.0) {
-        first_entry = std::min(first_entry, a);
-      } else if (b >= 0.0) {
-        inside = true;
-        start = std::min(start, a);
-      }
-    }
-    if (k < kKept) {
-      kept_in[k] = a;
-      kept_out[k] = b;
+  for (const Part& p : parts_) {
+    double a, b;
+    if (!interval(p, a, b)) continue;
+    if (a > 0.0) {
+      first_entry = std::min(first_entry, a);
+    } else if (b >= 0.0) {
+      inside = true;
+      start = std::min(start, a);
     }
   }
   if (!inside) return first_entry > max_gap_m ? kInf : first_entry;
   if (parts_.size() == 1) return start;
   // going back from p: a part whose stretch overlaps the one found so far extends it (the union
-  // of overlapping stretches is one), until none does
+  // of overlapping stretches is one), until none does (rare: a pad point inside a compound)
   for (bool grown = true; grown;) {
     grown = false;
-    for (size_t k = 0; k < parts_.size(); ++k) {
-      double a = kInf, b = -kInf;
-      if (k < kKept) {
-        a = kept_in[k];
-        b = kept_out[k];
-      } else if (!interval(k, a, b)) {
-        continue;
-      }
-      if (a < start && b >= start) {
+    for (const Part& p : parts_) {
+      double a, b;
+      if (interval(p, a, b) && a < start && b >= start) {
         start = a;
         grown = true;
       }

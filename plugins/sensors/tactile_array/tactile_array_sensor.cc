@@ -87,11 +87,13 @@ class TactileArraySensor : public haptex::plugin::Sensor {
     const haptex_world_view& view = *input.view;
     out.num_tactile = 0;
     int channel = 0;
+    // the object's rotation, once for both fingertips
+    const Rotation R_WO{std::cos(view.X_WO.theta_rad), std::sin(view.X_WO.theta_rad)};
     for (int f = 0; f < HAPTEX_NUM_FINGERS; ++f) {
       Tip* tip = tips_[static_cast<size_t>(f)].get();
       if (!tip) continue;
       haptex_tactile_frame& frame = out.tactile[out.num_tactile++];
-      sense(input, view, f, *tip, frame, &channels_.values[channel]);
+      sense(input, view, R_WO, f, *tip, frame, &channels_.values[channel]);
       channel += kChannelsPerFinger;
     }
   }
@@ -99,6 +101,9 @@ class TactileArraySensor : public haptex::plugin::Sensor {
   const haptex_channels* channels() override { return &channels_; }
 
  private:
+  struct Rotation {  // cos and sin of a planar rotation angle
+    double c = 1.0, s = 0.0;
+  };
   struct Tip {
     explicit Tip(const tac::ArrayConfig& c) : model(c), rays(model.grid_u(), model.grid_v()) {}
     tac::ArrayModel model;
@@ -110,12 +115,14 @@ class TactileArraySensor : public haptex::plugin::Sensor {
 
   // Whether a point (x_T, y_T) of the distal link lies on the pad's surface (within tolerance).
   // half_arc_rad: asin(min(1, half width / radius)) of a round pad.
-  static bool on_pad(const haptex_finger_state& finger, bool round, double half_arc_rad, double x_T, double y_T) {
+  // phi_rad: a round pad's arc angle of the point, atan2(y_T, x_T + R) (the caller's, as it also
+  // needs it for u).
+  static bool on_pad(const haptex_finger_state& finger, bool round, double half_arc_rad, double x_T, double y_T,
+                     double phi_rad) {
     if (!round) return std::abs(x_T) <= kPadTolerance_m && std::abs(y_T) <= finger.tip_half_width_m + kPadTolerance_m;
     const double R = finger.tip_radius_m;
     const double r = std::hypot(x_T + R, y_T);
-    return std::abs(r - R) <= kPadTolerance_m && x_T + R > 0.0 &&
-           std::abs(std::atan2(y_T, x_T + R)) * R <= R * half_arc_rad + kPadTolerance_m;
+    return std::abs(r - R) <= kPadTolerance_m && x_T + R > 0.0 && std::abs(phi_rad) * R <= R * half_arc_rad + kPadTolerance_m;
   }
 
   static std::array<double, HAPTEX_MAX_TACTILE_ELEMENTS> make_nan_block() {
@@ -142,15 +149,18 @@ class TactileArraySensor : public haptex::plugin::Sensor {
     return c;
   }
 
-  void sense(const haptex_sensor_input& input, const haptex_world_view& view, int f, Tip& tip,
+  void sense(const haptex_sensor_input& input, const haptex_world_view& view, Rotation R_WO, int f, Tip& tip,
              haptex_tactile_frame& frame, double* ch) {
     const haptex_finger_state& finger = view.fingers[f];
     const tac::Pose2d X_WT{finger.X_WT.x_m, finger.X_WT.y_m, finger.X_WT.theta_rad};
-    const tac::Pose2d X_WO{view.X_WO.x_m, view.X_WO.y_m, view.X_WO.theta_rad};
     const bool round = finger.tip_shape == HAPTEX_TIP_ROUND && finger.tip_radius_m > 0.0;
     tip.rays.set_shape(round, finger.tip_radius_m, finger.tip_half_width_m, pad_half_depth_m_);
-    const tac::Pose2d X_OT = tac::relative_pose(X_WO, X_WT);
-    tip.rays.set_pose(X_OT);
+    // X_OT = X_WO⁻¹ X_WT from the two rotations' cos and sin (no trigonometry of its own)
+    const Rotation R_WT{std::cos(X_WT.theta_rad), std::sin(X_WT.theta_rad)};
+    const double dx_W = X_WT.x_m - view.X_WO.x_m, dy_W = X_WT.y_m - view.X_WO.y_m;
+    const tac::Pose2d X_OT{R_WO.c * dx_W + R_WO.s * dy_W, -R_WO.s * dx_W + R_WO.c * dy_W,
+                           X_WT.theta_rad - view.X_WO.theta_rad};
+    tip.rays.set_pose(X_OT, R_WT.c * R_WO.c + R_WT.s * R_WO.s, R_WT.s * R_WO.c - R_WT.c * R_WO.s);
     if (round && (finger.tip_radius_m != tip.arc_radius_m || finger.tip_half_width_m != tip.arc_half_width_m)) {
       // the pad's half arc angle, for on_pad (once per tip shape, not per contact)
       tip.arc_radius_m = finger.tip_radius_m;
@@ -160,7 +170,7 @@ class TactileArraySensor : public haptex::plugin::Sensor {
 
     // the normal force this fingertip applied on the object, the contact points on the pad (as
     // search seeds) and their force-weighted mean (the true contact location)
-    const double c = std::cos(X_WT.theta_rad), s = std::sin(X_WT.theta_rad);
+    const double c = R_WT.c, s = R_WT.s;
     double normal_force_N = 0.0, u_weighted = 0.0;  // over the contacts on the pad
     int num_seeds = 0;
     for (int i = 0; i < view.num_contacts && i < HAPTEX_MAX_CONTACTS; ++i) {
@@ -171,8 +181,9 @@ class TactileArraySensor : public haptex::plugin::Sensor {
       const haptex_vec2 p_W = a_is_tip ? k.p_W_on_a : k.p_W_on_b;
       const double dx = p_W.x - X_WT.x_m, dy = p_W.y - X_WT.y_m;
       const double x_T = c * dx + s * dy, y_T = -s * dx + c * dy;
-      if (!on_pad(finger, round, tip.half_arc_rad, x_T, y_T)) continue;
-      const double u = tip.rays.u_of_point_T(x_T, y_T);
+      const double phi_rad = round ? std::atan2(y_T, x_T + finger.tip_radius_m) : 0.0;
+      if (!on_pad(finger, round, tip.half_arc_rad, x_T, y_T, phi_rad)) continue;
+      const double u = round ? finger.tip_radius_m * phi_rad : y_T;  // (PadRays::u_of_point_T)
       tip.seeds[static_cast<size_t>(num_seeds++)] = tip.model.nearest_cell(u, k.z_W_m);
       normal_force_N += k.normal_force_N;
       u_weighted += k.normal_force_N * u;
@@ -207,8 +218,11 @@ class TactileArraySensor : public haptex::plugin::Sensor {
     const int ne = model.elements();
     model.render(frame.pressure_true_Pa);
     const haptex_rng& rng = input.rng;
-    model.measure_batch(frame.pressure_true_Pa, frame.pressure_Pa,
-                        [&rng](double* z, int n) { rng.normal_fill(rng.context, z, n); });
+    if (rng.normal_fill != nullptr)  // (a host without the batch call: one normal() per draw)
+      model.measure_batch(frame.pressure_true_Pa, frame.pressure_Pa,
+                          [&rng](double* z, int n) { rng.normal_fill(rng.context, z, n); });
+    else
+      model.measure(frame.pressure_true_Pa, frame.pressure_Pa, [&rng] { return rng.normal(rng.context); });
     // elements beyond rows·cols are unused: NaN (a block copy, not 2 × 192 scalar stores)
     const size_t tail = sizeof(double) * static_cast<size_t>(HAPTEX_MAX_TACTILE_ELEMENTS - ne);
     std::memcpy(frame.pressure_Pa + ne, nan_block_.data(), tail);

@@ -310,6 +310,25 @@ TEST_F(TactilePlugin, ExactRayQueryGivesTheMarchedImages) {
   }
 }
 
+// A host whose stream has no batch call (normal_fill NULL) gets the same images, one normal()
+// per draw.
+TEST_F(TactilePlugin, AStreamWithoutTheBatchCallGivesTheSameImages) {
+  const ParamSet params(*lib.descriptor);
+  Instance batch(lib.descriptor, params), single(lib.descriptor, params);
+  ASSERT_TRUE(batch.handle && single.handle);
+  Scene a(0.4e-3, -0.4e-3), b(0.4e-3, -0.4e-3);
+  ASSERT_EQ(lib.descriptor->reset(batch.handle, &a.view, &batch.error), HAPTEX_OK);
+  ASSERT_EQ(lib.descriptor->reset(single.handle, &b.view, &single.error), HAPTEX_OK);
+  haptex_sensor_output out_a{}, out_b{};
+  const haptex_sensor_input in_a = a.input();
+  haptex_sensor_input in_b = b.input();
+  in_b.rng.normal_fill = nullptr;
+  ASSERT_EQ(lib.descriptor->step(batch.handle, &in_a, &out_a, &batch.error), HAPTEX_OK);
+  ASSERT_EQ(lib.descriptor->step(single.handle, &in_b, &out_b, &single.error), HAPTEX_OK) << single.error.message;
+  for (int f = 0; f < 2; ++f)
+    for (int i = 0; i < 64; ++i) ASSERT_EQ(out_a.tactile[f].pressure_Pa[i], out_b.tactile[f].pressure_Pa[i]);
+}
+
 TEST_F(TactilePlugin, NoContactGivesNoiseOnlyAndNaNLocations) {
   const ParamSet params(*lib.descriptor);
   Instance sensor(lib.descriptor, params);
