@@ -13,6 +13,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <unistd.h>
+#include <cstdlib>
+#include <cstdio>
+#include <cstring>
 
 #include <cmath>
 #include <filesystem>
@@ -82,6 +85,10 @@ TEST(JsonForScript, NoStringCanCloseTheScriptElement) {
   EXPECT_THAT(text, Not(HasSubstr("<!--")));
   EXPECT_THAT(text, Not(HasSubstr("<")));
   EXPECT_EQ(json::parse(text), value);  // still the same JSON
+  EXPECT_EQ(json_for_script("<"), "\\u003c");
+  EXPECT_EQ(json_for_script("a<<b<"), "a\\u003c\\u003cb\\u003c");
+  EXPECT_EQ(json_for_script("no angle"), "no angle");
+  EXPECT_EQ(json_for_script(""), "");
 }
 
 TEST(HtmlPage, EmbedsTheDataOnceAndEscaped) {
@@ -102,6 +109,31 @@ TEST(RoundSignificant, KeepsTheGivenDigits) {
   EXPECT_TRUE(std::isnan(round_significant(std::numeric_limits<double>::quiet_NaN(), 4)));
   EXPECT_EQ(round_significant(1e-300, 4), 1e-300);
   EXPECT_EQ(json(round_significant(2.0 / 3.0, 4)).dump(), "0.6667");  // short in the page
+}
+
+// round_significant is snprintf("%.*g") read back with strtod, bit for bit, over random values of
+// every magnitude and every digit count (it uses to_chars/from_chars, which are correctly rounded
+// as glibc's printf and strtod are); only where the rounded decimal overflows does it keep the
+// value instead of strtod's infinity.
+TEST(RoundSignificant, IsPrintfAndStrtodBitForBit) {
+  uint64_t state = 99;
+  int compared = 0;
+  for (int i = 0; i < 200000; ++i) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    uint64_t bits = state;
+    double v;
+    std::memcpy(&v, &bits, sizeof v);
+    if (!std::isfinite(v) || v == 0.0) continue;
+    const int digits = 1 + static_cast<int>((state >> 7) % 17);
+    char text[40];
+    std::snprintf(text, sizeof(text), "%.*g", digits, v);
+    const double expected = std::strtod(text, nullptr);
+    if (std::isinf(expected)) continue;  // rounding up past DBL_MAX: round_significant keeps the value
+    const double got = round_significant(v, digits);
+    ASSERT_EQ(std::memcmp(&got, &expected, sizeof got), 0) << v << " digits " << digits << ": " << got << " vs " << text;
+    ++compared;
+  }
+  EXPECT_GT(compared, 190000);
 }
 
 TEST(DownsampleMinMax, KeepsExtremesEndsAndBounds) {

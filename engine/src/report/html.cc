@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -32,21 +33,30 @@ std::string html_escape(std::string_view text) {
 std::string json_for_script(std::string_view json_text) {
   std::string out;
   out.reserve(json_text.size() + 64);
-  for (char c : json_text) {
-    if (c == '<') {
-      out += "\\u003c";
-    } else {
-      out += c;
-    }
+  // the text between '<'s in whole pieces (a reports' JSON is megabytes; one append per character
+  // was a twentieth of the report's time)
+  for (size_t from = 0; from < json_text.size();) {
+    const size_t lt = json_text.find('<', from);
+    out.append(json_text.substr(from, lt == std::string_view::npos ? std::string_view::npos : lt - from));
+    if (lt == std::string_view::npos) break;
+    out += "\\u003c";
+    from = lt + 1;
   }
   return out;
 }
 
 double round_significant(double value, int digits) {
   if (!std::isfinite(value) || value == 0.0) return value;
+  // the decimal of `digits` significant digits nearest the value, read back: std::to_chars in
+  // general format is "%.*g" and std::from_chars is strtod, both correctly rounded, so the same
+  // bits as snprintf + strtod at a fraction of the cost (no locale, no format parsing). A value
+  // whose rounding overflows (1.7e308 to one digit) keeps its value, where strtod gave infinity.
   char text[40];
-  std::snprintf(text, sizeof(text), "%.*g", std::clamp(digits, 1, 17), value);
-  return std::strtod(text, nullptr);
+  const std::to_chars_result written =
+      std::to_chars(text, text + sizeof(text), value, std::chars_format::general, std::clamp(digits, 1, 17));
+  double rounded = value;
+  std::from_chars(text, written.ptr, rounded);
+  return rounded;
 }
 
 SeriesPoints downsample_min_max(const std::vector<double>& t, const std::vector<double>& y,
