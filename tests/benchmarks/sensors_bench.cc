@@ -113,7 +113,7 @@ void BM_TactileImage(benchmark::State& state) {
   Ball ball;
   // the pad 0.3 mm into the ball's left side, facing +x, contact 0.4 mm off the pad centre
   const tac::Pose2d X_OT{-kBall_m + 3e-4, -0.4e-3, 0.0};
-  run_images(state, c, haptex_shape_query{&ball, &Ball::sdf}, X_OT, 0.4e-3);
+  run_images(state, c, haptex_shape_query{&ball, &Ball::sdf, nullptr}, X_OT, 0.4e-3);
 }
 BENCHMARK(BM_TactileImage)->Arg(2)->Arg(3)->Arg(4)->Arg(8)->Unit(benchmark::kMicrosecond);
 
@@ -123,7 +123,7 @@ void BM_TactileImageNoiseFree(benchmark::State& state) {
   c.noise_Pa = 0.0;
   Ball ball;
   const tac::Pose2d X_OT{-kBall_m + 3e-4, -0.4e-3, 0.0};
-  run_images(state, c, haptex_shape_query{&ball, &Ball::sdf}, X_OT, 0.4e-3);
+  run_images(state, c, haptex_shape_query{&ball, &Ball::sdf, nullptr}, X_OT, 0.4e-3);
 }
 BENCHMARK(BM_TactileImageNoiseFree)->Arg(3)->Unit(benchmark::kMicrosecond);
 
@@ -142,7 +142,7 @@ void BM_TactileImageRidge(benchmark::State& state) {
   c.noise_Pa = 200.0;
   // the pad flat on the ridge top (x = −R − H), shifted so that the ridge's edge is under it
   const tac::Pose2d X_OT{-kBall_m - 0.003 + 1e-4, -1.5e-3, 0.0};
-  run_images(state, c, haptex_shape_query{&ctx, &Field::sdf}, X_OT, 0.0);
+  run_images(state, c, haptex_shape_query{&ctx, &Field::sdf, nullptr}, X_OT, 0.0);
 }
 BENCHMARK(BM_TactileImageRidge)->Arg(3)->Arg(8)->Unit(benchmark::kMicrosecond);
 

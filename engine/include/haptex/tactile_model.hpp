@@ -378,8 +378,7 @@ class PadRays {
   double gap_m(Sdf&& sdf, int iu, int iv, double max_gap_m, double cutoff_m = kInf) const {
     const size_t i = static_cast<size_t>(iu);
     const double v = v_[static_cast<size_t>(iv)];
-    if (!on_pad_[i] || std::abs(v) > half_depth_m_) return kInf;
-    ray(i);
+    if (!on_pad_cell(i, v)) return kInf;
     return ray_gap_m(sdf, px_[i], py_[i], v, nx_[i], ny_[i], max_gap_m, cutoff_m);
   }
 
@@ -389,8 +388,7 @@ class PadRays {
   double gap_by_query_m(RayGap&& ray_gap, int iu, int iv) const {
     const size_t i = static_cast<size_t>(iu);
     const double v = v_[static_cast<size_t>(iv)];
-    if (!on_pad_[i] || std::abs(v) > half_depth_m_) return kInf;
-    ray(i);
+    if (!on_pad_cell(i, v)) return kInf;
     return ray_gap(px_[i], py_[i], v, nx_[i], ny_[i]);
   }
 
@@ -400,8 +398,7 @@ class PadRays {
   double surface_distance_m(Sdf&& sdf, int iu, int iv) const {
     const size_t i = static_cast<size_t>(iu);
     const double v = v_[static_cast<size_t>(iv)];
-    if (!on_pad_[i] || std::abs(v) > half_depth_m_) return kInf;
-    ray(i);
+    if (!on_pad_cell(i, v)) return kInf;
     return sdf(px_[i], py_[i], v);
   }
   // gap_m(sdf, iu, iv, ...), given f0 = surface_distance_m(sdf, iu, iv) (the same value, bit for
@@ -420,6 +417,13 @@ class PadRays {
   }
 
  private:
+  // Whether column i at height v lies on the pad; if so its ray is made current (ray(i)).
+  bool on_pad_cell(size_t i, double v) const {
+    if (!on_pad_[i] || std::abs(v) > half_depth_m_) return false;
+    ray(i);
+    return true;
+  }
+
   // Column i's ray point and normal in O for the current pose (computed once per pose).
   void ray(size_t i) const {
     if (column_epoch_[i] == epoch_) return;

@@ -9,8 +9,6 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
-#include <limits>
-#include <sstream>
 
 namespace haptex {
 
@@ -41,7 +39,6 @@ std::string descr(const std::vector<NpyField>& fields) {
 }
 
 // Little-endian stores (the machines this runs on are little-endian; memcpy keeps it defined).
-void put_f8(unsigned char* out, double v) { std::memcpy(out, &v, 8); }
 void put_i8(unsigned char* out, double v) {
   const int64_t x = std::isfinite(v) ? static_cast<int64_t>(v) : 0;
   std::memcpy(out, &x, 8);
@@ -84,12 +81,8 @@ void NpyRecordWriter::write_header(uint64_t records) {
 void NpyRecordWriter::open(const std::string& path, const std::vector<NpyField>& fields) {
   close();
   fields_ = fields;
-  values_per_record_ = 0;
   record_bytes_ = 0;
-  for (const NpyField& f : fields_) {
-    values_per_record_ += f.count();
-    record_bytes_ += f.bytes();
-  }
+  for (const NpyField& f : fields_) record_bytes_ += f.bytes();
   header_prefix_ = "{'descr': " + descr(fields_) + ", 'fortran_order': False, 'shape': (";
   // room for any uint64 count (20 digits) and the newline, aligned so that the records start at a
   // multiple of 64 bytes
@@ -219,6 +212,15 @@ struct HeaderParser {
   }
 };
 
+// One little-endian value at `at`, which then moves past it.
+template <class T>
+T load(const unsigned char*& at) {
+  T v;
+  std::memcpy(&v, at, sizeof v);
+  at += sizeof v;
+  return v;
+}
+
 }  // namespace
 
 void read_npy_records(const std::string& path,
@@ -320,27 +322,9 @@ void read_npy_records(const std::string& path,
     for (const NpyField& f : fields) {
       for (size_t i = 0; i < f.count(); ++i) {
         switch (f.type) {
-          case NpyType::f8: {
-            double v;
-            std::memcpy(&v, at, 8);
-            at += 8;
-            values[k++] = v;
-            break;
-          }
-          case NpyType::i8: {
-            int64_t v;
-            std::memcpy(&v, at, 8);
-            at += 8;
-            values[k++] = static_cast<double>(v);
-            break;
-          }
-          case NpyType::i4: {
-            int32_t v;
-            std::memcpy(&v, at, 4);
-            at += 4;
-            values[k++] = static_cast<double>(v);
-            break;
-          }
+          case NpyType::f8: values[k++] = load<double>(at); break;
+          case NpyType::i8: values[k++] = static_cast<double>(load<int64_t>(at)); break;
+          case NpyType::i4: values[k++] = static_cast<double>(load<int32_t>(at)); break;
         }
       }
     }

@@ -53,7 +53,6 @@ class NpyRecordWriter {
 
   std::FILE* file_ = nullptr;
   std::vector<NpyField> fields_;
-  size_t values_per_record_ = 0;
   size_t record_bytes_ = 0;
   std::string header_prefix_;  // the header up to the record count
   std::string header_text_;    // the whole header, its length fixed at open

@@ -115,14 +115,14 @@ class TactileArraySensor : public haptex::plugin::Sensor {
 
   // Whether a point (x_T, y_T) of the distal link lies on the pad's surface (within tolerance).
   // half_arc_rad: asin(min(1, half width / radius)) of a round pad.
-  // phi_rad: a round pad's arc angle of the point, atan2(y_T, x_T + R) (the caller's, as it also
-  // needs it for u).
+  // u_m: the point's u on the pad (PadRays::u_of_point_T; for a round pad the arc length R·φ, which
+  // the caller needs anyway, so the arc test costs no second atan2).
   static bool on_pad(const haptex_finger_state& finger, bool round, double half_arc_rad, double x_T, double y_T,
-                     double phi_rad) {
+                     double u_m) {
     if (!round) return std::abs(x_T) <= kPadTolerance_m && std::abs(y_T) <= finger.tip_half_width_m + kPadTolerance_m;
     const double R = finger.tip_radius_m;
     const double r = std::hypot(x_T + R, y_T);
-    return std::abs(r - R) <= kPadTolerance_m && x_T + R > 0.0 && std::abs(phi_rad) * R <= R * half_arc_rad + kPadTolerance_m;
+    return std::abs(r - R) <= kPadTolerance_m && x_T + R > 0.0 && std::abs(u_m) <= R * half_arc_rad + kPadTolerance_m;
   }
 
   static std::array<double, HAPTEX_MAX_TACTILE_ELEMENTS> make_nan_block() {
@@ -181,9 +181,8 @@ class TactileArraySensor : public haptex::plugin::Sensor {
       const haptex_vec2 p_W = a_is_tip ? k.p_W_on_a : k.p_W_on_b;
       const double dx = p_W.x - X_WT.x_m, dy = p_W.y - X_WT.y_m;
       const double x_T = c * dx + s * dy, y_T = -s * dx + c * dy;
-      const double phi_rad = round ? std::atan2(y_T, x_T + finger.tip_radius_m) : 0.0;
-      if (!on_pad(finger, round, tip.half_arc_rad, x_T, y_T, phi_rad)) continue;
-      const double u = round ? finger.tip_radius_m * phi_rad : y_T;  // (PadRays::u_of_point_T)
+      const double u = tip.rays.u_of_point_T(x_T, y_T);
+      if (!on_pad(finger, round, tip.half_arc_rad, x_T, y_T, u)) continue;
       tip.seeds[static_cast<size_t>(num_seeds++)] = tip.model.nearest_cell(u, k.z_W_m);
       normal_force_N += k.normal_force_N;
       u_weighted += k.normal_force_N * u;

@@ -68,7 +68,7 @@ TEST(Rng, NormalDrawsFollowTheNormalDistribution) {
   }
   double chi2 = 0.0;
   const double expected = static_cast<double>(n) / bins;
-  for (long c : count) chi2 += (c - expected) * (c - expected) / expected;
+  for (long c : count) chi2 += (static_cast<double>(c) - expected) * (static_cast<double>(c) - expected) / expected;
   // 199 degrees of freedom: mean 199, standard deviation 20; the bound is 5 standard deviations
   EXPECT_LT(chi2, 199.0 + 5.0 * 20.0);
   // P(|z| > r) = erfc(r / sqrt 2) = 2.58e-4: 516 expected of 2e6 (sd 23); P(|z| > 2) = 0.0455

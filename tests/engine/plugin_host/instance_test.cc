@@ -58,7 +58,7 @@ struct Tick {
       for (int j = 0; j < HAPTEX_JOINTS_PER_FINGER; ++j)
         view->fingers[f].q_rad[j] = 0.1 * (f + 1) + 0.01 * j;  // 0.10 0.11 0.12 | 0.20 0.21 0.22
     input.view = view.get();
-    input.rng = haptex_rng{&sample, &fixed_u64, &fixed_uniform, &fixed_normal};
+    input.rng = haptex_rng{&sample, &fixed_u64, &fixed_uniform, &fixed_normal, nullptr};  // (no batch call)
   }
 };
 
