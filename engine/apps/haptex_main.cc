@@ -22,6 +22,7 @@
 #include <CLI/CLI.hpp>
 #include <unistd.h>
 
+#include <charconv>
 #include <chrono>
 #include <csignal>
 #include <cmath>
@@ -167,7 +168,25 @@ struct ImportMeshOptions {
   std::string collision = "hull";
   std::optional<double> mass_kg;
   double friction = 1.0;
+  std::vector<std::string> rotate;  // "AXIS:DEG", in order
+  std::string origin = "file";
 };
+
+// "--rotate z:-70.3" → {z, -70.3}; a UsageError naming the value otherwise.
+MeshRotation parse_rotation(const std::string& text) {
+  const size_t colon = text.find(':');
+  const std::string axis = text.substr(0, colon);
+  MeshRotation r;
+  double angle = 0.0;
+  const char* begin = colon == std::string::npos ? nullptr : text.c_str() + colon + 1;
+  const char* end = text.c_str() + text.size();
+  const bool number_ok = begin && begin != end && std::from_chars(begin, end, angle).ptr == end && std::isfinite(angle);
+  if ((axis != "x" && axis != "y" && axis != "z") || !number_ok || std::abs(angle) > 360.0)
+    throw UsageError("--rotate " + text + ": allowed AXIS:DEG with AXIS x, y or z and DEG in [-360, 360], e.g. z:-70");
+  r.axis = axis == "x" ? Axis3::x : axis == "y" ? Axis3::y : Axis3::z;
+  r.angle_deg = angle;
+  return r;
+}
 
 std::string yaml_quote(const std::string& s) {
   std::string out = "\"";
@@ -241,10 +260,26 @@ int cmd_import_mesh(ImportMeshOptions o) {
     throw UsageError("--units " + o.units + ": allowed m, cm, mm");
   if (!(o.scale > 0.0)) throw UsageError("--scale must be > 0");
   const double scale = o.scale * unit;
-  const LoadedMesh mesh = load_mesh(o.file, scale);
+  std::vector<MeshRotation> rotations;
+  for (const std::string& text : o.rotate) rotations.push_back(parse_rotation(text));
+  if (o.origin != "file" && o.origin != "centroid" && o.origin != "bounds_centre")
+    throw UsageError("--origin " + o.origin + ": allowed file, centroid, bounds_centre");
+  const MeshOrigin origin =
+      o.origin == "centroid" ? MeshOrigin::centroid : o.origin == "bounds_centre" ? MeshOrigin::bounds_centre : MeshOrigin::file;
+  LoadedMesh mesh = load_mesh(o.file, scale);
+  MeshPlacement X_OM;
+  try {
+    X_OM = mesh_placement(mesh.mesh, rotations, origin);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(o.file + ": --origin centroid: " + e.what() + "; allowed: --origin file or bounds_centre");
+  }
+  place_mesh(mesh, X_OM);
   for (const std::string& w : mesh.warnings) std::fprintf(stderr, "haptex import-mesh: warning: %s\n", w.c_str());
   const MeshReport r = inspect_mesh(mesh.mesh);
   std::printf("mesh: %s (scale %g)\n", o.file.c_str(), scale);
+  if (!rotations.empty() || origin != MeshOrigin::file)
+    std::printf("  placed in the object frame: %zu rotation(s), the file's origin at (%.2f, %.2f, %.2f) mm\n",
+                rotations.size(), 1e3 * X_OM.p_OM_m.x, 1e3 * X_OM.p_OM_m.y, 1e3 * X_OM.p_OM_m.z);
   std::printf("  vertices %zu (welded), triangles %zu, pieces %zu\n", r.vertices, r.triangles, mesh.pieces.size());
   std::printf("  closed: %s (%zu boundary, %zu non-manifold edges)\n", r.closed ? "yes" : "no", r.boundary_edges,
               r.non_manifold_edges);
@@ -303,11 +338,20 @@ int cmd_import_mesh(ImportMeshOptions o) {
     truth.shape = ObjectShape::mesh;
     truth.mesh.file = o.file;
     truth.mesh.scale = scale;
+    truth.mesh.rotations = rotations;
+    truth.mesh.origin = origin;
     truth.mass_kg = 1.0;
     try {
       const TrueContour c = true_contour(truth, 2e-4);
-      std::printf("  true contour (outline of the pads' slab |z| <= %.0f mm): perimeter %.1f mm\n",
-                  0.5e3 * kFingertipPadDepth_m, 1e3 * c.perimeter_m);
+      Vec2 lo = c.points_O.front(), hi = lo;
+      for (const Vec2& p : c.points_O) {
+        lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+        hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+      }
+      std::printf("  true contour (outline of the pads' slab |z| <= %.0f mm): perimeter %.1f mm, x %.2f..%.2f  "
+                  "y %.2f..%.2f mm (%.1f x %.1f mm; resting on the palm at X_WO.y_m = %.4f)\n",
+                  0.5e3 * kFingertipPadDepth_m, 1e3 * c.perimeter_m, 1e3 * lo.x, 1e3 * hi.x, 1e3 * lo.y, 1e3 * hi.y,
+                  1e3 * (hi.x - lo.x), 1e3 * (hi.y - lo.y), -lo.y + 2e-4);
     } catch (const std::exception& e) {
       std::printf("  true contour: none (%s)\n", e.what());
     }
@@ -316,7 +360,8 @@ int cmd_import_mesh(ImportMeshOptions o) {
   std::string collision_file;
   if (o.collision.rfind("file:", 0) == 0) {
     collision_file = o.collision.substr(5);
-    const LoadedMesh pieces = load_mesh(collision_file, scale);
+    LoadedMesh pieces = load_mesh(collision_file, scale);
+    place_mesh(pieces, X_OM);
     std::printf("  collision: %zu convex pieces from %s\n", pieces.pieces.size(), collision_file.c_str());
   } else if (o.collision == "decomposition") {
     std::printf("  collision: %zu convex pieces (the file's own objects)\n", mesh.pieces.size());
@@ -338,6 +383,13 @@ int cmd_import_mesh(ImportMeshOptions o) {
   y << "  scale: " << o.scale << "\n  units: " << o.units << "\n";
   y << "  collision: " << yaml_quote(collision_file.empty() ? o.collision : "file:" + rel(collision_file)) << "\n";
   y.precision(6);
+  if (!rotations.empty()) {
+    y << "  rotations:\n";
+    for (const std::string& text : o.rotate)  // as the user wrote it: the same number when read back
+      y << "    - {axis: " << text.substr(0, text.find(':')) << ", angle_deg: " << text.substr(text.find(':') + 1)
+        << "}\n";
+  }
+  if (origin != MeshOrigin::file) y << "  origin: " << o.origin << "\n";
   y << "mass_kg: " << mass << "\nfriction_static: " << o.friction << "\nfriction_kinetic: " << o.friction << "\n";
   y << "X_WO: {x_m: 0.0, y_m: 0.06, theta_deg: 0.0}\n";
   std::error_code ec;
@@ -383,6 +435,12 @@ int main(int argc, char** argv) {
   import_mesh->add_option("--collision", mesh_options.collision, "hull, decomposition or file:<convex pieces OBJ>");
   import_mesh->add_option("--mass", mesh_options.mass_kg, "mass in kg (default volume x 1000 kg/m^3)");
   import_mesh->add_option("--friction", mesh_options.friction, "friction_static and friction_kinetic (default 1)");
+  import_mesh->add_option("--rotate", mesh_options.rotate,
+                          "turn the file's coordinates: AXIS:DEG (x, y or z; repeatable, applied in order about "
+                          "fixed axes), e.g. --rotate z:-70 --rotate y:-90");
+  import_mesh->add_option("--origin", mesh_options.origin,
+                          "the object frame's origin after the rotations: file, centroid (of the volume) or "
+                          "bounds_centre (default file)");
   PlaceOptions place_options;
   CLI::App* place = app.add_subcommand(
       "place", "print initial joint angles that put both fingertips on the experiment's object (IK within the joint limits)");

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -54,6 +55,48 @@ TEST(ImportMeshCommand, WritesAnObjectFileWhoseTruthItReports) {
   const std::string text = read_file(out);
   EXPECT_NE(text.find("shape: mesh"), std::string::npos) << text;
   EXPECT_NE(text.find("mass_kg: 0.066"), std::string::npos) << text;
+  std::filesystem::remove_all(dir);
+}
+
+// --rotate and --origin: the foam brick turned end-on (its long axis along z) has the square
+// section of objects/ycb/foam_brick_end_on.yaml; the written file holds the rotations and origin,
+// loads, and gives the contour the report printed. A malformed --rotate is a usage error (exit 2).
+TEST(ImportMeshCommand, RotationsAndOriginAreAppliedReportedAndWritten) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("haptex_import_rot_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const std::string out = (dir / "brick.yaml").string();
+  const std::string mesh = kYcb + "/YcbFoamBrick/textured_simple_reoriented.obj";
+  const CommandResult r = run_command(kHaptex + " import-mesh " + mesh +
+                                      " --rotate z:-70.3 --rotate y:-90 --origin centroid --mass 0.028 --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // the hand plane goes through the centre of mass, and the section is the brick's 53 x 53 mm end
+  EXPECT_NEAR(number_after(r.output, "hand plane z = 0: "), 0.0, 0.05) << r.output;
+  const std::string text = read_file(out);
+  EXPECT_NE(text.find("- {axis: z, angle_deg: -70.3}\n    - {axis: y, angle_deg: -90}"), std::string::npos) << text;
+  EXPECT_NE(text.find("origin: centroid"), std::string::npos) << text;
+  ObjectConfig o;
+  o.shape = ObjectShape::mesh;
+  o.mesh.file = mesh;
+  o.mesh.rotations = {{Axis3::z, -70.3}, {Axis3::y, -90.0}};
+  o.mesh.origin = MeshOrigin::centroid;
+  o.mass_kg = 0.028;
+  const TrueContour c = true_contour(o, 2e-4);
+  EXPECT_NEAR(number_after(r.output, "|z| <= 8 mm): perimeter "), 1e3 * c.perimeter_m, 0.05) << r.output;
+  double x_lo = 1.0, x_hi = -1.0, y_lo = 1.0, y_hi = -1.0;
+  for (const Vec2& p : c.points_O) {
+    x_lo = std::min(x_lo, p.x), x_hi = std::max(x_hi, p.x), y_lo = std::min(y_lo, p.y), y_hi = std::max(y_hi, p.y);
+  }
+  EXPECT_NEAR(x_hi - x_lo, 0.053, 0.002);  // the brick is 50 x 75 x 50 mm nominal, its scan 53 x 78 x 54
+  EXPECT_NEAR(y_hi - y_lo, 0.053, 0.002);
+  for (const std::string bad : {"w:10", "z", "z:", "z:abc", "z:400", "z:10deg"}) {
+    const CommandResult b = run_command(kHaptex + " import-mesh " + mesh + " --rotate " + bad + " --out " + out + "_bad");
+    EXPECT_EQ(b.exit_code, 2) << bad << ": " << b.output;
+    EXPECT_NE(b.output.find("--rotate " + bad + ": allowed AXIS:DEG"), std::string::npos) << b.output;
+  }
+  const CommandResult b = run_command(kHaptex + " import-mesh " + mesh + " --origin middle --out " + out + "_bad");
+  EXPECT_EQ(b.exit_code, 2) << b.output;
+  EXPECT_NE(b.output.find("--origin middle: allowed file, centroid, bounds_centre"), std::string::npos) << b.output;
+  EXPECT_FALSE(std::filesystem::exists(out + "_bad"));
   std::filesystem::remove_all(dir);
 }
 

@@ -116,9 +116,20 @@ struct SurfaceFeatureConfig {
 
 enum class ObjectShape { sphere, disc, box, bar, compound, mesh };
 
-// Mesh geometry (ObjectShape::mesh), read by the geometry module (assimp). The mesh's own frame is
-// the object frame O: its z = 0 plane is the hand plane.
+// Mesh geometry (ObjectShape::mesh), read by the geometry module (assimp). The object frame O is
+// the file's frame M after `rotations` and `origin` (both the identity by default): O's z = 0
+// plane is the hand plane.
 enum class MeshUnits { m, cm, mm };
+// A turn of the file's coordinates about one of the fixed axes x, y, z (right-handed, degrees).
+enum class Axis3 { x, y, z };
+struct MeshRotation {
+  Axis3 axis = Axis3::z;
+  double angle_deg = 0.0;  // [-360, 360]
+};
+// Where O's origin lies after the rotations: file: the file's origin (rotated); centroid: the
+// centroid of the closed mesh's volume (the centre of mass at uniform density); bounds_centre: the
+// centre of its axis-aligned bounding box in O's axes.
+enum class MeshOrigin { file, centroid, bounds_centre };
 // hull: one convex hull of the whole mesh (for convex objects); decomposition: one convex hull per
 // object/group/mesh of the file itself (a file that is already a convex decomposition); file: one
 // convex hull per object/group of `collision_file` (e.g. a V-HACD collision_vhacd.obj).
@@ -130,6 +141,10 @@ struct MeshConfig {
   MeshUnits units = MeshUnits::m;   // the file's unit (mm: coordinates ×0.001)
   MeshCollision collision = MeshCollision::hull;
   std::string collision_file;       // collision: file only (written `collision: file:<path>`)
+  // Applied in order, after scale, to the mesh and to its collision file alike: p_O = R_n..R_1 p_M
+  // (fixed axes), then translated so that `origin` lies at O's origin.
+  std::vector<MeshRotation> rotations;
+  MeshOrigin origin = MeshOrigin::file;
   double scale_to_m() const {
     const double unit = units == MeshUnits::mm ? 1e-3 : units == MeshUnits::cm ? 1e-2 : 1.0;
     return scale * unit;

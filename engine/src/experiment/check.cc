@@ -303,6 +303,9 @@ void Checker::object(const std::string& path, const ObjectConfig& o) {
       report(mesh + ".scale", "both scale (" + format_double(o.mesh.scale) + ") and units (" +
                                   std::string(enum_name(o.mesh.units)) +
                                   ") are given; allowed: one of them (scale: 0.001 or units: mm)");
+    for (size_t i = 0; i < o.mesh.rotations.size(); ++i)
+      range(indexed(mesh + ".rotations", i) + ".angle_deg", o.mesh.rotations[i].angle_deg, closed(-360.0, 360.0),
+            "deg");
   }
   if (shape_ok && o.shape != ObjectShape::mesh && !skip(mesh) && state_.given(mesh + ".file"))
     report(mesh + ".file", "a mesh file is only used by a mesh object, not by a " + shape_name +

@@ -39,6 +39,11 @@
 //     depth_m: 0.03                # disc, box, bar
 //     features: [{kind: ridge, angle_deg: 90, height_m: 0.003, width_m: 0.004}]  # sphere, disc;
 //                                  # kind: ridge | groove
+//     mesh: {file: scan.obj, scale: 1, units: m, collision: hull,   # mesh only; collision:
+//            rotations: [{axis: z, angle_deg: -70}, {axis: y, angle_deg: -90}],  # hull |
+//            origin: centroid}     # decomposition | file:<path>; origin: file | centroid |
+//                                  # bounds_centre; the rotations turn the file's coordinates
+//                                  # about fixed axes, in order, before the origin moves
 //     parts:                       # compound only; kind: sphere | cylinder | box
 //       - {kind: box, radius_m: 0, half_extents_m: [0.01, 0.02], half_depth_m: 0.01,
 //          X_OP: {x_m: 0, y_m: 0, theta_deg: 0}}

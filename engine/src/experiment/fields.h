@@ -57,6 +57,20 @@ struct EnumNames<MeshUnits> {
       {"m", MeshUnits::m}, {"cm", MeshUnits::cm}, {"mm", MeshUnits::mm}};
 };
 
+template <>
+struct EnumNames<Axis3> {
+  static constexpr std::string_view noun = "rotation axis";
+  static constexpr std::pair<std::string_view, Axis3> values[] = {
+      {"x", Axis3::x}, {"y", Axis3::y}, {"z", Axis3::z}};
+};
+
+template <>
+struct EnumNames<MeshOrigin> {
+  static constexpr std::string_view noun = "mesh origin";
+  static constexpr std::pair<std::string_view, MeshOrigin> values[] = {
+      {"file", MeshOrigin::file}, {"centroid", MeshOrigin::centroid}, {"bounds_centre", MeshOrigin::bounds_centre}};
+};
+
 // `collision:` of a mesh is hull | decomposition | file:<path>; the names without the path.
 template <>
 struct EnumNames<MeshCollision> {
@@ -204,11 +218,19 @@ void visit_fields(V& v, SurfaceFeatureConfig& s) {
 }
 
 template <class V>
+void visit_fields(V& v, MeshRotation& s) {
+  v("axis", s.axis);
+  v("angle_deg", s.angle_deg);
+}
+
+template <class V>
 void visit_fields(V& v, MeshConfig& s) {
   v("file", MeshPath{s.file});
   v("scale", s.scale);
   v("units", s.units);
   v("collision", MeshCollisionField{s.collision, s.collision_file});
+  v("rotations", s.rotations);
+  v("origin", s.origin);
 }
 
 // The object mapping; the reader also accepts `file:` beside these keys (experiment file only).

@@ -76,6 +76,7 @@ class Writer {
   // Small records on one line, the rest as blocks.
   void write(Pose2& v) { write_map(v, YAML::Flow); }
   void write(SurfaceFeatureConfig& v) { write_map(v, YAML::Flow); }
+  void write(MeshRotation& v) { write_map(v, YAML::Flow); }
   template <class T>
     requires HasFields<T>
   void write(T& v) {

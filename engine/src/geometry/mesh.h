@@ -47,6 +47,21 @@ LoadedMesh load_mesh(const std::string& path, double scale, const MeshLimits& li
 // Vertices welded by exact position (so a mesh split by normals/UVs, or an STL, is connected).
 TriangleMesh weld_vertices(const TriangleMesh& mesh);
 
+// Where a mesh file's coordinates go in the object frame O: p_O = R_OM p_M + p_OM_m.
+struct MeshPlacement {
+  std::array<std::array<double, 3>, 3> R_OM{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};  // row-major
+  Vec3 p_OM_m{};  // the file's origin in O
+  Vec3 apply(const Vec3& p_M) const;
+};
+// The placement that turns mesh_M by `rotations` (in order, about O's fixed axes) and then moves
+// `origin` of the turned mesh to O's origin. @throws std::invalid_argument for origin centroid
+// when the mesh encloses no volume (see mesh_mass_properties).
+MeshPlacement mesh_placement(const TriangleMesh& mesh_M, const std::vector<MeshRotation>& rotations,
+                             MeshOrigin origin);
+// Every vertex of the mesh and of its pieces moved by `X_OM` (a rotation keeps the triangles'
+// orientation: outward stays outward).
+void place_mesh(LoadedMesh& mesh, const MeshPlacement& X_OM);
+
 // What import-mesh reports.
 struct MeshReport {
   size_t vertices = 0;

@@ -146,6 +146,64 @@ MeshMassProperties mesh_mass_properties(const TriangleMesh& mesh) {
   return mp;
 }
 
+// ---- placement in the object frame ----------------------------------------------------------------
+
+Vec3 MeshPlacement::apply(const Vec3& p) const {
+  const auto& R = R_OM;
+  return {R[0][0] * p.x + R[0][1] * p.y + R[0][2] * p.z + p_OM_m.x,
+          R[1][0] * p.x + R[1][1] * p.y + R[1][2] * p.z + p_OM_m.y,
+          R[2][0] * p.x + R[2][1] * p.y + R[2][2] * p.z + p_OM_m.z};
+}
+
+MeshPlacement mesh_placement(const TriangleMesh& mesh_M, const std::vector<MeshRotation>& rotations,
+                             MeshOrigin origin) {
+  using Mat = std::array<std::array<double, 3>, 3>;
+  MeshPlacement X;
+  for (const MeshRotation& r : rotations) {
+    // exact quarter turns (cos 90° is not 0 in floating point): a turned box stays axis-aligned
+    const double a = r.angle_deg;
+    double c = std::cos(a * (M_PI / 180.0)), s = std::sin(a * (M_PI / 180.0));
+    if (std::fmod(a, 90.0) == 0.0) {
+      const int quarter = static_cast<int>(std::lround(a / 90.0)) & 3;
+      c = quarter == 0 ? 1.0 : quarter == 2 ? -1.0 : 0.0;
+      s = quarter == 1 ? 1.0 : quarter == 3 ? -1.0 : 0.0;
+    }
+    Mat turn{};
+    const int i = r.axis == Axis3::x ? 0 : r.axis == Axis3::y ? 1 : 2;
+    const int j = (i + 1) % 3, k = (i + 2) % 3;  // turn j towards k
+    turn[i][i] = 1.0;
+    turn[j][j] = c;
+    turn[j][k] = -s;
+    turn[k][j] = s;
+    turn[k][k] = c;
+    Mat next{};
+    for (int row = 0; row < 3; ++row)
+      for (int col = 0; col < 3; ++col)
+        for (int m = 0; m < 3; ++m) next[row][col] += turn[row][m] * X.R_OM[m][col];
+    X.R_OM = next;
+  }
+  if (origin == MeshOrigin::file) return X;
+  TriangleMesh turned;
+  turned.triangles = mesh_M.triangles;
+  turned.vertices.reserve(mesh_M.vertices.size());
+  for (const Vec3& v : mesh_M.vertices) turned.vertices.push_back(X.apply(v));
+  Vec3 at{};
+  if (origin == MeshOrigin::centroid) {
+    at = mesh_mass_properties(turned).com_m;
+  } else {
+    const Bounds b = bounds_of(turned);
+    at = mul(0.5, add(b.lo, b.hi));
+  }
+  X.p_OM_m = mul(-1.0, at);
+  return X;
+}
+
+void place_mesh(LoadedMesh& mesh, const MeshPlacement& X_OM) {
+  for (Vec3& v : mesh.mesh.vertices) v = X_OM.apply(v);
+  for (TriangleMesh& piece : mesh.pieces)
+    for (Vec3& v : piece.vertices) v = X_OM.apply(v);
+}
+
 // ---- sections ----------------------------------------------------------------------------------
 
 MeshSection slice_mesh(const TriangleMesh& mesh, double z_plane) {

@@ -29,6 +29,24 @@ PrimitiveConfig hull_part(const TriangleMesh& piece) {
   return p;
 }
 
+// The object's mesh in its frame O (rotations and origin applied), and the placement that put it
+// there, which its collision file gets too.
+struct PlacedMesh {
+  LoadedMesh mesh;
+  MeshPlacement X_OM;
+};
+
+PlacedMesh load_placed_mesh(const MeshConfig& mc) {
+  PlacedMesh placed{load_mesh(mc.file, mc.scale_to_m()), {}};
+  try {
+    placed.X_OM = mesh_placement(placed.mesh.mesh, mc.rotations, mc.origin);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(mc.file + ": origin: centroid: " + e.what() + "; allowed: origin file or bounds_centre");
+  }
+  place_mesh(placed.mesh, placed.X_OM);
+  return placed;
+}
+
 }  // namespace
 
 std::vector<std::string> validate_mesh(const ObjectConfig& o) {
@@ -46,7 +64,8 @@ std::vector<std::string> validate_mesh(const ObjectConfig& o) {
 ObjectGeometry build_mesh_geometry(const ObjectConfig& o) {
   const MeshConfig& mc = o.mesh;
   const double scale = mc.scale_to_m();
-  const LoadedMesh mesh = load_mesh(mc.file, scale);
+  const PlacedMesh placed = load_placed_mesh(mc);
+  const LoadedMesh& mesh = placed.mesh;
   MeshMassProperties mp;
   try {
     mp = mesh_mass_properties(mesh.mesh);
@@ -68,7 +87,8 @@ ObjectGeometry build_mesh_geometry(const ObjectConfig& o) {
       for (const TriangleMesh& p : mesh.pieces) g.parts.push_back(hull_part(p));
       break;
     case MeshCollision::file: {
-      const LoadedMesh pieces = load_mesh(mc.collision_file, scale);
+      LoadedMesh pieces = load_mesh(mc.collision_file, scale);
+      place_mesh(pieces, placed.X_OM);
       for (const TriangleMesh& p : pieces.pieces) g.parts.push_back(hull_part(p));
       for (const PrimitiveConfig& p : g.parts)
         for (const Vec3& v : p.points_O)
@@ -88,7 +108,7 @@ ObjectGeometry build_mesh_geometry(const ObjectConfig& o) {
 
 TrueContour mesh_true_contour(const ObjectConfig& o, double spacing_m) {
   const MeshConfig& mc = o.mesh;
-  const LoadedMesh mesh = load_mesh(mc.file, mc.scale_to_m());
+  const LoadedMesh mesh = load_placed_mesh(mc).mesh;
   // The pads touch the mesh anywhere in the slab |z| <= kFingertipPadDepth_m / 2 (a scanned
   // object is no prism: the banana's section at z = 0 lies 3-8 mm inside where the pads touch
   // it). So the truth is the outline of the slab: the union of its sections, taken every

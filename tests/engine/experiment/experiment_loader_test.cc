@@ -422,6 +422,33 @@ TEST(ExperimentObjectFile, ProblemsInTheObjectFileAreLocatedThere) {
                           obj + ":4:10: object.mass_kg: 20 is out of range; allowed (0, 10] kg"));
 }
 
+// A mesh's rotations and origin: read in order, written back by the resolved config, and checked
+// with locations (an unknown axis or origin lists the allowed names; an angle is within ±360°).
+TEST(ExperimentMesh, RotationsAndOriginAreReadAndChecked) {
+  const std::string mesh =
+      std::string(HAPTEX_SOURCE_DIR) + "/../shared/testdata/meshes/ycb/YcbFoamBrick/textured_simple_reoriented.obj";
+  const std::string head = "seed: 1\nobject:\n  shape: mesh\n  mesh:\n    file: " + mesh + "\n";
+  const ExperimentConfig c = load_experiment_from_string(
+      head + "    rotations: [{axis: z, angle_deg: -70.3}, {axis: y, angle_deg: -90}]\n    origin: centroid\n", "x.yaml");
+  const MeshConfig& m = c.scene.object.mesh;
+  ASSERT_EQ(m.rotations.size(), 2u);
+  EXPECT_EQ(m.rotations[0].axis, Axis3::z);
+  EXPECT_EQ(m.rotations[0].angle_deg, -70.3);
+  EXPECT_EQ(m.rotations[1].axis, Axis3::y);
+  EXPECT_EQ(m.rotations[1].angle_deg, -90.0);
+  EXPECT_EQ(m.origin, MeshOrigin::centroid);
+  const ExperimentConfig again = load_experiment_from_string(resolved_yaml(c), "resolved.yaml");
+  ASSERT_EQ(again.scene.object.mesh.rotations.size(), 2u);
+  EXPECT_EQ(again.scene.object.mesh.rotations[0].angle_deg, -70.3);
+  EXPECT_EQ(again.scene.object.mesh.origin, MeshOrigin::centroid);
+  EXPECT_THAT(problems(head + "    rotations: [{axis: w, angle_deg: 40}]\n    origin: middle\n"),
+              ElementsAre("x.yaml:6:24: object.mesh.rotations[0].axis: 'w' is not a rotation axis; allowed: x, y, z",
+                          "x.yaml:7:13: object.mesh.origin: 'middle' is not a mesh origin; allowed: file, centroid, "
+                          "bounds_centre"));
+  EXPECT_THAT(problems(head + "    rotations: [{axis: x, angle_deg: 10}, {axis: y, angle_deg: 400}]\n"),
+              ElementsAre("x.yaml:6:64: object.mesh.rotations[1].angle_deg: 400 is out of range; allowed [-360, 360] deg"));
+}
+
 TEST(ExperimentObjectFile, AnObjectFileCannotNameAnotherFile) {
   EXPECT_THAT(file_problems("nested_object_file.yaml"),
               ElementsAre(kData + "objects/names_a_file.yaml:1:1: object.file: not allowed inside an object "

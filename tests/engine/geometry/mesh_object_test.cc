@@ -167,6 +167,92 @@ TEST(MeshObject, ConvexHullSphereRestsOnThePalm) {
   EXPECT_NEAR(w.view().X_WO.y_m, s.hand.palm.top_y_m - lowest, 2e-4);
 }
 
+// The rotations turn the file's coordinates about fixed axes in the order given (quarter turns
+// exactly); the origin rule moves the turned mesh.
+TEST(MeshPlacement, TurnsInOrderAboutFixedAxesThenMovesTheOrigin) {
+  TriangleMesh box = translated(make_box_mesh(0.01, 0.02, 0.03), 0.005, -0.004, 0.02);
+  const Vec3 e_x{1.0, 0.0, 0.0};
+  // z by 90° takes x to y, then x by 90° takes y to z; the other order leaves x, then takes it to y
+  const Vec3 zx = mesh_placement(box, {{Axis3::z, 90.0}, {Axis3::x, 90.0}}, MeshOrigin::file).apply(e_x);
+  EXPECT_EQ(zx.x, 0.0);
+  EXPECT_EQ(zx.y, 0.0);
+  EXPECT_EQ(zx.z, 1.0);
+  const Vec3 xz = mesh_placement(box, {{Axis3::x, 90.0}, {Axis3::z, 90.0}}, MeshOrigin::file).apply(e_x);
+  EXPECT_EQ(xz.x, 0.0);
+  EXPECT_EQ(xz.y, 1.0);
+  EXPECT_EQ(xz.z, 0.0);
+  const Vec3 y270 = mesh_placement(box, {{Axis3::y, -270.0}}, MeshOrigin::file).apply(e_x);  // = y by 90°
+  EXPECT_EQ(y270.x, 0.0);
+  EXPECT_EQ(y270.z, -1.0);
+  const Vec3 z30 = mesh_placement(box, {{Axis3::z, 30.0}}, MeshOrigin::file).apply(e_x);
+  EXPECT_NEAR(z30.x, std::sqrt(3.0) / 2.0, 1e-15);
+  EXPECT_NEAR(z30.y, 0.5, 1e-15);
+  // origins: the box's centre, by volume and by bounds (here the same point)
+  for (const MeshOrigin origin : {MeshOrigin::centroid, MeshOrigin::bounds_centre}) {
+    const MeshPlacement X = mesh_placement(box, {{Axis3::y, 90.0}}, origin);
+    const Vec3 centre = X.apply({0.005, -0.004, 0.02});
+    EXPECT_NEAR(centre.x, 0.0, 1e-15);
+    EXPECT_NEAR(centre.y, 0.0, 1e-15);
+    EXPECT_NEAR(centre.z, 0.0, 1e-15);
+  }
+  // an L: its bounding box centre is (0, 0), its centroid is not (foot 400 mm^2 at y = -15 mm,
+  // post 300 mm^2 at (-15, 5) mm: (-45/7, -45/7) mm)
+  const TriangleMesh l = extrude(kL, kHz, 3);
+  const MeshPlacement by_bounds = mesh_placement(l, {}, MeshOrigin::bounds_centre);
+  EXPECT_NEAR(by_bounds.p_OM_m.x, 0.0, 1e-15);
+  const MeshPlacement by_volume = mesh_placement(l, {}, MeshOrigin::centroid);
+  EXPECT_NEAR(by_volume.p_OM_m.x, 45.0 / 7.0 * 1e-3, 1e-12);
+  EXPECT_NEAR(by_volume.p_OM_m.y, 45.0 / 7.0 * 1e-3, 1e-12);
+}
+
+// An object file's rotations and origin reach everything built from the mesh: mass properties,
+// collision pieces (also from a collision file) and the true contour. A 20 x 40 x 60 mm box, off
+// the file's origin, stood on its side (y by 90°: x and z swap) has the 60 x 40 mm section in the
+// hand plane and I_zz = m (30² + 20²) mm² / 3 about its centre.
+TEST(MeshObject, RotationsAndOriginPlaceTheFileInTheObjectFrame) {
+  // (to the file's precision: assimp reads OBJ coordinates as float, 1e-9 m here)
+  ScratchDir dir("placed_obj");
+  const TriangleMesh box = translated(make_box_mesh(0.01, 0.02, 0.03), 0.005, -0.004, 0.02);
+  ObjectConfig o = mesh_object(dir.write("box.obj", to_obj({box})));
+  o.mesh.collision = MeshCollision::file;
+  o.mesh.collision_file = dir.write("box_pieces.obj", to_obj({box}));
+  o.mesh.rotations = {{Axis3::y, 90.0}};
+  o.mesh.origin = MeshOrigin::centroid;
+  const ObjectGeometry g = build_object_geometry(o);
+  EXPECT_NEAR(g.com_O.x, 0.0, 1e-9);
+  EXPECT_NEAR(g.com_O.y, 0.0, 1e-9);
+  EXPECT_NEAR(g.inertia_zz_kg_m2 / (o.mass_kg * (0.03 * 0.03 + 0.02 * 0.02) / 3.0), 1.0, 1e-7);
+  ASSERT_EQ(g.parts.size(), 1u);
+  for (const Vec3& p : g.parts[0].points_O) {
+    EXPECT_NEAR(std::abs(p.x), 0.03, 1e-9);
+    EXPECT_NEAR(std::abs(p.y), 0.02, 1e-9);
+    EXPECT_NEAR(std::abs(p.z), 0.01, 1e-9);
+  }
+  const TrueContour c = true_contour(o);
+  EXPECT_NEAR(c.perimeter_m, 0.2, 1e-8);
+  for (const Vec2& p : c.points_O) {
+    EXPECT_LE(std::abs(p.x), 0.03 + 1e-9);
+    EXPECT_LE(std::abs(p.y), 0.02 + 1e-9);
+  }
+  // the file's origin kept: the centre stays where the turn takes it, (0.02, -0.004, -0.005)
+  o.mesh.origin = MeshOrigin::file;
+  const ObjectGeometry kept = build_object_geometry(o);
+  EXPECT_NEAR(kept.com_O.x, 0.02, 1e-9);
+  EXPECT_NEAR(kept.com_O.y, -0.004, 1e-9);
+  // no volume, no centroid: an error naming the file and the key
+  TriangleMesh flat;
+  flat.vertices = {{0, 0, 0}, {0.01, 0, 0}, {0.01, 0.01, 0}, {0, 0.01, 0}};
+  flat.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 2, 1}, {0, 3, 2}};
+  ObjectConfig f = mesh_object(dir.write("flat.obj", to_obj({flat})));
+  f.mesh.origin = MeshOrigin::centroid;
+  try {
+    (void)build_object_geometry(f);
+    FAIL() << "a centroid of no volume was accepted";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), StartsWith(f.mesh.file + ": origin: centroid: the mesh encloses no volume"));
+  }
+}
+
 TEST(MeshObject, UnusableMeshesNameTheFile) {
   ScratchDir dir("bad_obj");
   TriangleMesh flat;
