@@ -1,5 +1,7 @@
-# Exploration of the YCB foam brick (scanned mesh, objects/ycb/foam_brick.yaml), box-like section
-# 73 x 91 mm, with the cycle of experiments/paper/ball.yaml. The planner's model: a 35 mm circle.
+# Exploration of the YCB foam brick as the scan lies (scanned mesh, objects/ycb/foam_brick.yaml):
+# its 52 x 78 mm face in the hand plane, turned 20 deg off its faces (a 73 x 91 mm box-like
+# section), with the cycle of experiments/paper/ball.yaml. The brick end-on, which is explored:
+# explore_foam_brick.yaml. The planner's model: a 35 mm circle.
 # Real mass (28 g): the ball's forces (internal 0.6 N, hold 0.6 N, moving finger 0.3 N).
 # Measured: not explored. The flat faces pivot on the pads (as on experiments/paper/square.yaml) and
 # the light brick is pushed out of the grasp in the first cycle; ends "no stable grasp within the
@@ -15,8 +17,8 @@
 # placement.h) on the object's true section at X_WO, pad 0.5 mm into the surface and facing it, the
 # contact normal nearest 10 deg below horizontal (a lifting grasp) with every joint >= 40 deg inside
 # its limits; tests/integration/mesh_exploration_test.cc recomputes them.
-name: explore_ycb_foam_brick
-description: Three-phase exploration of the YCB foam brick (scanned mesh, 73 x 91 mm box-like section), clockwise.
+name: explore_ycb_foam_brick_side
+description: Three-phase exploration of the YCB foam brick lying as scanned (scanned mesh, 73 x 91 mm box-like section), clockwise.
 seed: 1
 duration_s: 120.0
 world:

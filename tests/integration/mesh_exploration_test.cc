@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -44,7 +45,7 @@ nlohmann::json run_summary(const std::string& object, const std::string& extra =
 // the shipped angles are what the placement gives (0.2 mm samples, margin ≥ 40° preferred,
 // contact normal near 10° below horizontal: a lifting grasp).
 TEST(MeshExploration, InitialJointsPutBothPadsOnTheTrueSection) {
-  for (const std::string object : {"tomato_soup_can", "foam_brick", "mustard_bottle", "banana"}) {
+  for (const std::string object : {"tomato_soup_can", "foam_brick_side", "mustard_bottle", "banana"}) {
     SCOPED_TRACE(object);
     const ExperimentConfig cfg = load_experiment(experiment(object));
     const ObjectConfig& obj = cfg.scene.object;
@@ -71,6 +72,50 @@ TEST(MeshExploration, InitialJointsPutBothPadsOnTheTrueSection) {
       for (const Vec2& pt : p) d_min = std::min(d_min, std::hypot(pt.x - X.x_m, pt.y - X.y_m));
       EXPECT_NEAR(d_min, 0.0005, 0.0003) << (side ? "right" : "left");
     }
+  }
+}
+
+// The end-on brick is the paper's square scaled by 1.35, hand and initial joints alike (see its
+// file), so its angles are the square's, not a placement's. The square's pads start 0.3 mm inside
+// its faces; the brick's start 1.3 and 1.6 mm off its scanned faces, which lie that much inside
+// the section's bounding box at the pads' height (1.35 x 20 mm from the centre less the scaled
+// 0.3 mm); the start-up phase (0.25 s) closes that gap before phase 1.
+TEST(MeshExploration, TheEndOnBrickStartsWithThePaperSquaresGraspScaled) {
+  const ExperimentConfig brick = load_experiment(experiment("foam_brick"));
+  const ExperimentConfig square = load_experiment(kSource + "/experiments/paper/square.yaml");
+  // signed distance of each pad centre from the true section (> 0 outside), per side
+  auto pad_gaps = [](const ExperimentConfig& cfg) {
+    std::vector<Vec2> p, n;
+    true_contour_W(cfg.scene.object, 2e-4, p, n);
+    std::array<double, 2> gap{};
+    for (int side = 0; side < 2; ++side) {
+      const FingerConfig& f = side == 0 ? cfg.scene.hand.left : cfg.scene.hand.right;
+      kinematics::JointVector q{};
+      for (int j = 0; j < 3; ++j) q[j] = deg_to_rad(f.initial_joint_deg[j]);
+      const haptex_pose2 X = kinematics::tip_pose_W(finger_state_at_mid_range(f), q);
+      size_t nearest = 0;
+      for (size_t i = 0; i < p.size(); ++i)
+        if (std::hypot(p[i].x - X.x_m, p[i].y - X.y_m) < std::hypot(p[nearest].x - X.x_m, p[nearest].y - X.y_m)) nearest = i;
+      gap[side] = (X.x_m - p[nearest].x) * n[nearest].x + (X.y_m - p[nearest].y) * n[nearest].y;
+    }
+    return gap;
+  };
+  const std::array<double, 2> brick_gap = pad_gaps(brick), square_gap = pad_gaps(square);
+  for (int side = 0; side < 2; ++side) {
+    SCOPED_TRACE(side ? "right" : "left");
+    const FingerConfig& fb = side == 0 ? brick.scene.hand.left : brick.scene.hand.right;
+    const FingerConfig& fs = side == 0 ? square.scene.hand.left : square.scene.hand.right;
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_EQ(fb.initial_joint_deg[j], fs.initial_joint_deg[j]);
+      EXPECT_NEAR(fb.link_lengths_m[j], 1.35 * fs.link_lengths_m[j], 1e-12);
+    }
+    EXPECT_NEAR(fb.base_W.x_m, 1.35 * fs.base_W.x_m, 1e-12);
+    EXPECT_NEAR(fb.base_W.y_m, 1.35 * fs.base_W.y_m, 1e-12);
+    RecordProperty(side ? "right_pad_gap_m" : "left_pad_gap_m", std::to_string(brick_gap[side]));
+    RecordProperty(side ? "square_right_pad_gap_m" : "square_left_pad_gap_m", std::to_string(square_gap[side]));
+    EXPECT_LT(square_gap[side], 0.0);
+    EXPECT_GT(brick_gap[side], 0.0005);
+    EXPECT_LT(brick_gap[side], 0.002);
   }
 }
 
@@ -101,12 +146,32 @@ TEST(MeshExploration, BananaEndsForWantOfAStableGrasp) {
   EXPECT_GT(s["coverage"]["either"].get<double>(), 0.01) << s["coverage"].dump();
 }
 
-// What the brick and the bottle achieve now (not yet the paper's behaviour; see the experiment
-// files): the 28 g brick is thrown out of the grasp within the first cycle, and the 603 g oval
-// bottle is never lifted off the palm, so phase 1 does not turn it (it only settles, about 8°)
-// and the cycle alternates bypasses.
-TEST(MeshExploration, FoamBrickIsLostInTheFirstCycle) {
+// The end-on brick behaves as the paper reports for its square (§4.1): the first phase 1 pivots
+// it onto its palm corner by about the planned 25°; on that corner no stable grasp for phase 3
+// exists, so phase 2 bypasses it (transition 4) and the cycle recovers at least once, until the
+// workspace has no stable grasp left. The rotation is measured on the true body.
+TEST(MeshExploration, EndOnFoamBrickPivotsOntoItsCornerAndBypassesLikeThePapersSquare) {
   const nlohmann::json s = run_summary("foam_brick");
+  EXPECT_EQ(s["status"], "terminated") << s.dump(2);
+  EXPECT_EQ(s["termination_reason"], "no stable grasp within the workspace");
+  const nlohmann::json& first = s["phases"][0];
+  EXPECT_EQ(first["phase"], "phase1");
+  EXPECT_EQ(first["end_event"], "goal_reached");
+  EXPECT_NEAR(first["object_rotation_deg"].get<double>(), -25.0, 5.0) << first.dump();
+  EXPECT_GE(s["bypasses"]["count"].get<int>(), 2) << s["bypasses"].dump();
+  EXPECT_GE(s["bypasses"]["recovered"].get<int>(), 1) << s["bypasses"].dump();
+  EXPECT_EQ(s["phase_counts"]["phase3"].get<int>(), 0) << s["phase_counts"].dump();
+  EXPECT_EQ(s["grasp_lost_events"].get<int>(), 0);
+  EXPECT_LT(s["object_rotation_deg"].get<double>(), -20.0);
+  EXPECT_GT(s["object_rotation_deg"].get<double>(), -40.0);
+}
+
+// What the side-lying brick and the bottle achieve now (not yet the paper's behaviour; see the
+// experiment files): the 28 g brick, 20° off its face, is thrown out of the grasp within the first
+// cycle, and the 603 g oval bottle is never lifted off the palm, so phase 1 does not turn it (it
+// only settles, about 8°) and the cycle alternates bypasses.
+TEST(MeshExploration, SideLyingFoamBrickIsLostInTheFirstCycle) {
+  const nlohmann::json s = run_summary("foam_brick_side");
   EXPECT_EQ(s["status"], "terminated") << s.dump(2);
   EXPECT_EQ(s["termination_reason"], "no stable grasp within the workspace");
   EXPECT_LE(s["cycles"].get<int>(), 1);
