@@ -28,7 +28,7 @@ target_compile_definitions(haptex_core PRIVATE
   HAPTEX_VERSION="${PROJECT_VERSION}"
   HAPTEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HAPTEX_BUILD_PLUGIN_DIR="${HAPTEX_PLUGIN_OUTPUT_DIR}")
-haptex_module(geometry DEPS haptex::core PRIVATE_DEPS assimp::assimp)
+haptex_module(geometry DEPS haptex::core PRIVATE_DEPS assimp::assimp Eigen3::Eigen)
 haptex_module(objects DEPS haptex::core haptex::geometry PRIVATE_DEPS PkgConfig::POLYCLIPPING)
 haptex_module(world DEPS haptex::core haptex::objects PRIVATE_DEPS Bullet::Bullet64)
 haptex_module(plugin_host DEPS haptex::core haptex::experiment PRIVATE_DEPS ${CMAKE_DL_LIBS})

@@ -328,6 +328,21 @@ int cmd_import_mesh(ImportMeshOptions o) {
   std::printf("  section at z = 0: %zu loop(s), outer area %.1f mm^2, perimeter %.1f mm%s\n", section.loops.size(),
               1e6 * std::abs(area), 1e3 * perimeter,
               section.open_chains ? (" (" + std::to_string(section.open_chains) + " open chains)").c_str() : "");
+  {
+    // which way to turn a scan: its principal axes, and the turns that put the longest one normal
+    // to the hand plane (the section the hand then meets is across the object's length)
+    const MeshPrincipalAxes pa = mesh_principal_axes(mesh.mesh);
+    std::printf("  principal axes, shortest first [extent mm: direction]:");
+    for (int k = 0; k < 3; ++k)
+      std::printf("%s %.1f: (%.3f, %.3f, %.3f)", k ? "," : "", 1e3 * pa.extent_m[k], pa.axes_M[k].x, pa.axes_M[k].y,
+                  pa.axes_M[k].z);
+    std::printf("\n  to turn the longest axis normal to the hand plane and the shortest vertical: ");
+    if (pa.rotations.empty()) std::printf("none needed");
+    for (size_t k = 0; k < pa.rotations.size(); ++k)
+      std::printf("%s--rotate %s:%.2f", k ? " " : "", pa.rotations[k].axis == Axis3::x ? "x" : pa.rotations[k].axis == Axis3::y ? "y" : "z",
+                  pa.rotations[k].angle_deg);
+    std::printf("%s\n", rotations.empty() ? "" : " (after the rotations given)");
+  }
   // where the hand plane cuts the object: the pads span |z| <= 8 mm, so an object whose centre of
   // mass lies far from z = 0 is held off its middle (translate the mesh in z to centre it)
   std::printf("  hand plane z = 0: %.1f mm from the centre of mass (the pads span |z| <= %.0f mm)\n", -1e3 * mp.com_m.z,

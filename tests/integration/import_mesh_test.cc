@@ -52,6 +52,10 @@ TEST(ImportMeshCommand, WritesAnObjectFileWhoseTruthItReports) {
   EXPECT_GT(1e3 * c.perimeter_m, section_perimeter_mm + 50.0) << r.output;
   // and the hand plane lies 14.9 mm below its centre of mass (the scan's own frame)
   EXPECT_NEAR(number_after(r.output, "hand plane z = 0: "), -14.9, 0.05) << r.output;
+  // its principal axes are the file's x (196 mm long), y and z (38 mm): the suggested turn takes
+  // x to -z (z by -90° sends x to -y, then x by 90° sends -y to -z), z to -y and y to x
+  EXPECT_NE(r.output.find("principal axes, shortest first [extent mm: direction]: 37.5:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the shortest vertical: --rotate z:-90.00 --rotate x:90.00\n"), std::string::npos) << r.output;
   const std::string text = read_file(out);
   EXPECT_NE(text.find("shape: mesh"), std::string::npos) << text;
   EXPECT_NE(text.find("mass_kg: 0.066"), std::string::npos) << text;

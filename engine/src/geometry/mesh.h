@@ -62,6 +62,20 @@ MeshPlacement mesh_placement(const TriangleMesh& mesh_M, const std::vector<MeshR
 // orientation: outward stays outward).
 void place_mesh(LoadedMesh& mesh, const MeshPlacement& X_OM);
 
+// The principal axes of the solid a closed mesh bounds (eigenvectors of its second moments about
+// the volume's centroid, uniform density), sorted by the mesh's extent along them, shortest first;
+// and the smallest turn that puts the longest axis normal to the hand plane (z), the shortest
+// vertical (y: the object rests on its widest side) and the middle one across the hand (x). A can
+// or a bottle then shows its round section, a brick its end.
+struct MeshPrincipalAxes {
+  Vec3 centroid_m{};
+  std::array<Vec3, 3> axes_M{};          // unit, in the file's frame, signed as the turn maps them
+  std::array<double, 3> extent_m{};     // size of the mesh along each axis (max − min projection)
+  std::vector<MeshRotation> rotations;  // about z, then y, then x (fixed axes): axes_M → y, x, z
+};
+// @throws std::invalid_argument if the mesh encloses no volume.
+MeshPrincipalAxes mesh_principal_axes(const TriangleMesh& mesh);
+
 // What import-mesh reports.
 struct MeshReport {
   size_t vertices = 0;

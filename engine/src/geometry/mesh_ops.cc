@@ -1,8 +1,11 @@
 // Mesh checks, mass properties, plane sections and the test meshes (no assimp here).
 #include "geometry/mesh.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -202,6 +205,72 @@ void place_mesh(LoadedMesh& mesh, const MeshPlacement& X_OM) {
   for (Vec3& v : mesh.mesh.vertices) v = X_OM.apply(v);
   for (TriangleMesh& piece : mesh.pieces)
     for (Vec3& v : piece.vertices) v = X_OM.apply(v);
+}
+
+MeshPrincipalAxes mesh_principal_axes(const TriangleMesh& mesh) {
+  const MeshMassProperties mp = mesh_mass_properties(mesh);  // throws for no volume
+  // second moments about the centroid from signed tetrahedra (apex at the centroid):
+  // ∫ x_i x_j dV = Σ det/120 · (a_i a_j + b_i b_j + c_i c_j + s_i s_j), s = a + b + c
+  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
+  for (const auto& t : mesh.triangles) {
+    const Vec3 a = sub(mesh.vertices[t[0]], mp.com_m), b = sub(mesh.vertices[t[1]], mp.com_m),
+               c = sub(mesh.vertices[t[2]], mp.com_m);
+    const double det = dot3(a, cross3(b, c));
+    const Vec3 sum = add(add(a, b), c);
+    const Eigen::Vector3d va(a.x, a.y, a.z), vb(b.x, b.y, b.z), vc(c.x, c.y, c.z), vs(sum.x, sum.y, sum.z);
+    second += det / 120.0 * (va * va.transpose() + vb * vb.transpose() + vc * vc.transpose() + vs * vs.transpose());
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(second);  // (same axes as the inertia's)
+  MeshPrincipalAxes out;
+  out.centroid_m = mp.com_m;
+  std::array<int, 3> order{0, 1, 2};
+  std::array<double, 3> extent{};
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d e = eig.eigenvectors().col(k);
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const Vec3& v : mesh.vertices) {
+      const double p = e.x() * v.x + e.y() * v.y + e.z() * v.z;
+      lo = std::min(lo, p);
+      hi = std::max(hi, p);
+    }
+    extent[static_cast<size_t>(k)] = hi - lo;
+  }
+  std::sort(order.begin(), order.end(), [&](int i, int j) { return extent[static_cast<size_t>(i)] < extent[static_cast<size_t>(j)]; });
+  Eigen::Matrix3d R;  // R · axis = its target: the middle axis → x, the shortest → y, the longest → z
+  constexpr int kTargetRow[3] = {1, 0, 2};  // of the axes sorted shortest first
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d e = eig.eigenvectors().col(order[static_cast<size_t>(k)]);
+    R.row(kTargetRow[k]) = e.transpose();
+    out.axes_M[static_cast<size_t>(k)] = {e.x(), e.y(), e.z()};
+    out.extent_m[static_cast<size_t>(k)] = extent[static_cast<size_t>(order[static_cast<size_t>(k)])];
+  }
+  // right-handed, then of the four sign choices that stay so, the smallest turn (the largest
+  // trace: trace = 1 + 2 cos(angle)), so a mesh already aligned is left alone
+  R.row(2) = R.row(0).cross(R.row(1));
+  const Eigen::Matrix3d candidates[4] = {R, Eigen::Vector3d(-1, -1, 1).asDiagonal() * R,
+                                         Eigen::Vector3d(-1, 1, -1).asDiagonal() * R,
+                                         Eigen::Vector3d(1, -1, -1).asDiagonal() * R};
+  for (const Eigen::Matrix3d& candidate : candidates)
+    if (candidate.trace() > R.trace() + 1e-12) R = candidate;
+  for (int k = 0; k < 3; ++k) {  // the axes with the signs chosen
+    const int row = kTargetRow[k];
+    out.axes_M[static_cast<size_t>(k)] = {R(row, 0), R(row, 1), R(row, 2)};
+  }
+  // R = Rx(γ) Ry(β) Rz(α): row 0 = (cβ cα, −cβ sα, sβ), R12 = −sγ cβ, R22 = cγ cβ
+  const double beta = std::asin(std::clamp(R(0, 2), -1.0, 1.0));
+  double alpha, gamma;
+  if (std::abs(R(0, 2)) < 1.0 - 1e-9) {  // (cβ > 4e-5: α and γ well determined)
+    alpha = std::atan2(-R(0, 1), R(0, 0));
+    gamma = std::atan2(-R(1, 2), R(2, 2));
+  } else {  // β = ±90°: only α ± γ is determined; take γ = 0
+    gamma = 0.0;
+    alpha = std::atan2(R(1, 0), R(1, 1));
+  }
+  auto degrees = [](double rad) { return rad * (180.0 / M_PI); };
+  const std::pair<Axis3, double> turns[3] = {{Axis3::z, degrees(alpha)}, {Axis3::y, degrees(beta)}, {Axis3::x, degrees(gamma)}};
+  for (const auto& [axis, deg] : turns)
+    if (std::abs(deg) >= 0.005) out.rotations.push_back({axis, deg});  // (what 0.01° printing would show)
+  return out;
 }
 
 // ---- sections ----------------------------------------------------------------------------------

@@ -205,6 +205,36 @@ TEST(MeshPlacement, TurnsInOrderAboutFixedAxesThenMovesTheOrigin) {
   EXPECT_NEAR(by_volume.p_OM_m.y, 45.0 / 7.0 * 1e-3, 1e-12);
 }
 
+// The principal axes of a box turned at random are its edges, sorted by length; the turns
+// import-mesh suggests put its longest edge along z, its shortest along y and the third along x.
+TEST(MeshPrincipalAxes, TurnAnyBoxOntoItsEdgesLongestAlongZ) {
+  const TriangleMesh box = make_box_mesh(0.01, 0.02, 0.035);  // 20 x 40 x 70 mm
+  const std::vector<std::vector<MeshRotation>> turns = {
+      {}, {{Axis3::z, 90.0}}, {{Axis3::z, 30.0}, {Axis3::y, 20.0}, {Axis3::x, -40.0}},
+      {{Axis3::x, 90.0}, {Axis3::z, 17.0}}, {{Axis3::y, -63.0}, {Axis3::x, 128.0}, {Axis3::z, -151.0}}};
+  for (const auto& turn : turns) {
+    SCOPED_TRACE(::testing::PrintToString(turn.size()) + " turns");
+    LoadedMesh m{"", translated(box, 0.004, -0.003, 0.002), {}, {}};
+    place_mesh(m, mesh_placement(m.mesh, turn, MeshOrigin::file));
+    const MeshPrincipalAxes pa = mesh_principal_axes(m.mesh);
+    EXPECT_NEAR(pa.extent_m[0], 0.02, 1e-12);
+    EXPECT_NEAR(pa.extent_m[1], 0.04, 1e-12);
+    EXPECT_NEAR(pa.extent_m[2], 0.07, 1e-12);
+    place_mesh(m, mesh_placement(m.mesh, pa.rotations, MeshOrigin::centroid));
+    const MeshReport r = inspect_mesh(m.mesh);
+    EXPECT_NEAR(r.max_m.x - r.min_m.x, 0.04, 1e-12);
+    EXPECT_NEAR(r.max_m.y - r.min_m.y, 0.02, 1e-12);
+    EXPECT_NEAR(r.max_m.z - r.min_m.z, 0.07, 1e-12);
+    EXPECT_NEAR(r.max_m.z + r.min_m.z, 0.0, 1e-12);  // centred by the origin rule
+  }
+  // already so: no turn; a quarter turn about z away: one turn of 90°
+  EXPECT_TRUE(mesh_principal_axes(make_box_mesh(0.02, 0.01, 0.035)).rotations.empty());
+  const MeshPrincipalAxes quarter = mesh_principal_axes(make_box_mesh(0.01, 0.02, 0.035));
+  ASSERT_EQ(quarter.rotations.size(), 1u);
+  EXPECT_EQ(quarter.rotations[0].axis, Axis3::z);
+  EXPECT_NEAR(std::abs(quarter.rotations[0].angle_deg), 90.0, 1e-9);
+}
+
 // An object file's rotations and origin reach everything built from the mesh: mass properties,
 // collision pieces (also from a collision file) and the true contour. A 20 x 40 x 60 mm box, off
 // the file's origin, stood on its side (y by 90°: x and z swap) has the 60 x 40 mm section in the
