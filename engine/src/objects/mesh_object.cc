@@ -47,6 +47,60 @@ PlacedMesh load_placed_mesh(const MeshConfig& mc) {
   return placed;
 }
 
+// The corners of a sampled outline: every stretch where the curvature stays above
+// kCornerCurvature_1_m (a radius under 10 mm, much tighter than the pads) and the tangent turns by
+// at least kCornerTurn_rad in all. One feature per stretch, where the turning reaches half its
+// total (the corner's middle), as wide as the stretch; convex for a left turn (the loop is
+// counter-clockwise). A scanned box's rounded edges are corners; a can's or a bottle's section has
+// none.
+constexpr double kCornerCurvature_1_m = 100.0;
+constexpr double kCornerTurn_rad = 30.0 * 3.14159265358979323846 / 180.0;
+
+std::vector<TrueFeature> outline_corners(const SampledLoop& s) {
+  std::vector<TrueFeature> corners;
+  const size_t n = s.points.size();
+  if (n < 3) return corners;
+  auto sharp = [&](size_t i) { return std::abs(s.curvature_1_m[i]) > kCornerCurvature_1_m; };
+  // start where the outline is not sharp, so that no stretch straddles the start
+  size_t start = 0;
+  while (start < n && sharp(start)) ++start;
+  if (start == n) return corners;  // sharp everywhere: a small round object, no corners
+  for (size_t k = 1; k <= n; ++k) {
+    const size_t i = (start + k) % n;
+    if (!sharp(i)) continue;
+    // the stretch [i, j): same sign of curvature, above the threshold
+    const double sign = s.curvature_1_m[i] > 0.0 ? 1.0 : -1.0;
+    size_t len = 0;
+    double turn = 0.0;
+    while (len < n && sharp((i + len) % n) && s.curvature_1_m[(i + len) % n] * sign > 0.0) {
+      turn += s.curvature_1_m[(i + len) % n] * s.spacing_m;
+      ++len;
+    }
+    k += len - 1;
+    if (std::abs(turn) < kCornerTurn_rad) continue;
+    double acc = 0.0;
+    size_t mid = i;
+    for (size_t d = 0; d < len; ++d) {
+      acc += s.curvature_1_m[(i + d) % n] * s.spacing_m;
+      if (std::abs(acc) >= 0.5 * std::abs(turn)) {
+        mid = (i + d) % n;
+        break;
+      }
+    }
+    TrueFeature f;
+    f.type = turn > 0.0 ? TrueFeature::Type::convex : TrueFeature::Type::concave;
+    f.arc_length_m = s.arc_length_m[mid];
+    f.p_O = s.points[mid];
+    f.turning_angle_rad = turn;
+    f.width_m = static_cast<double>(len) * s.spacing_m;
+    f.label = "corner";
+    corners.push_back(f);
+  }
+  std::sort(corners.begin(), corners.end(),
+            [](const TrueFeature& a, const TrueFeature& b) { return a.arc_length_m < b.arc_length_m; });
+  return corners;
+}
+
 }  // namespace
 
 std::vector<std::string> validate_mesh(const ObjectConfig& o) {
@@ -138,6 +192,7 @@ TrueContour mesh_true_contour(const ObjectConfig& o, double spacing_m) {
   c.curvature_1_m = s.curvature_1_m;
   c.perimeter_m = s.perimeter_m;
   c.sample_spacing_m = s.spacing_m;
+  c.features = outline_corners(s);
   // the exact boundary: the section's straight segments, from sample 0
   double at = 0.0;
   for (size_t i = 0; i < s.polyline.size(); ++i) {

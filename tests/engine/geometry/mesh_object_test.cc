@@ -97,6 +97,38 @@ TEST(MeshObject, TheContourOfAMeshIsTheOutlineOfThePadsSlab) {
   EXPECT_NEAR(l.perimeter_m, 0.16, 1e-9);  // an L's perimeter is its 40 x 40 mm bounding box's
 }
 
+// A mesh's true contour marks its corners as features, found from the geometry: a meshed box has
+// its four convex corners, the extruded L its five convex and one concave (at its vertices), and a
+// meshed sphere none (its curvature, 1/23 mm, is far below a corner's).
+TEST(MeshObject, TheTrueContourOfAMeshHasItsCorners) {
+  ScratchDir dir("corners_obj");
+  const TrueContour box = true_contour(mesh_object(dir.write("box.obj", to_obj({make_box_mesh(0.01, 0.02, 0.01)}))));
+  ASSERT_EQ(box.features.size(), 4u);
+  for (const TrueFeature& f : box.features) {
+    EXPECT_EQ(f.type, TrueFeature::Type::convex);
+    EXPECT_EQ(f.label, "corner");
+    EXPECT_NEAR(std::abs(f.p_O.x), 0.01, 3e-4) << f.p_O.x << ", " << f.p_O.y;
+    EXPECT_NEAR(std::abs(f.p_O.y), 0.02, 3e-4) << f.p_O.x << ", " << f.p_O.y;
+    EXPECT_NEAR(f.turning_angle_rad, kPi / 2, 0.3);  // (the 4 mm curvature window's tails are below the threshold)
+  }
+  for (size_t i = 1; i < box.features.size(); ++i) EXPECT_LT(box.features[i - 1].arc_length_m, box.features[i].arc_length_m);
+  const TrueContour l = true_contour(mesh_object(write_l(dir).visual));
+  ASSERT_EQ(l.features.size(), 6u);
+  int concave = 0;
+  for (const TrueFeature& f : l.features) {
+    double nearest = 1.0;
+    for (const Vec2& v : kL) nearest = std::min(nearest, std::hypot(v.x - f.p_O.x, v.y - f.p_O.y));
+    EXPECT_LT(nearest, 3e-4) << f.p_O.x << ", " << f.p_O.y;
+    if (f.type == TrueFeature::Type::concave) {
+      ++concave;
+      EXPECT_NEAR(f.p_O.x, -0.01, 3e-4);  // the reflex corner (-10, -10) mm
+      EXPECT_NEAR(f.p_O.y, -0.01, 3e-4);
+    }
+  }
+  EXPECT_EQ(concave, 1);
+  EXPECT_TRUE(true_contour(mesh_object(dir.write("s.obj", to_obj({make_icosphere(0.023, 4)})))).features.empty());
+}
+
 TEST(MeshObject, LShapeDecompositionFromAFile) {
   ScratchDir dir("l_obj");
   const LFiles f = write_l(dir);
