@@ -332,7 +332,7 @@ int cmd_import_mesh(ImportMeshOptions o) {
     // which way to turn a scan: its principal axes, and the turns that put the longest one normal
     // to the hand plane (the section the hand then meets is across the object's length)
     const MeshPrincipalAxes pa = mesh_principal_axes(mesh.mesh);
-    std::printf("  principal axes, shortest first [extent mm: direction]:");
+    std::printf("  principal axes, as they are turned to y, x, z [extent mm: direction]:");
     for (int k = 0; k < 3; ++k)
       std::printf("%s %.1f: (%.3f, %.3f, %.3f)", k ? "," : "", 1e3 * pa.extent_m[k], pa.axes_M[k].x, pa.axes_M[k].y,
                   pa.axes_M[k].z);

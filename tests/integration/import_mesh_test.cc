@@ -54,7 +54,7 @@ TEST(ImportMeshCommand, WritesAnObjectFileWhoseTruthItReports) {
   EXPECT_NEAR(number_after(r.output, "hand plane z = 0: "), -14.9, 0.05) << r.output;
   // its principal axes are the file's x (196 mm long), y and z (38 mm): the suggested turn takes
   // x to -z (z by -90° sends x to -y, then x by 90° sends -y to -z), z to -y and y to x
-  EXPECT_NE(r.output.find("principal axes, shortest first [extent mm: direction]: 37.5:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("principal axes, as they are turned to y, x, z [extent mm: direction]: 37.5:"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("the shortest vertical: --rotate z:-90.00 --rotate x:90.00\n"), std::string::npos) << r.output;
   const std::string text = read_file(out);
   EXPECT_NE(text.find("shape: mesh"), std::string::npos) << text;

@@ -72,6 +72,8 @@ struct MeshPrincipalAxes {
   std::array<Vec3, 3> axes_M{};          // unit, in the file's frame, signed as the turn maps them
   std::array<double, 3> extent_m{};     // size of the mesh along each axis (max − min projection)
   std::vector<MeshRotation> rotations;  // about z, then y, then x (fixed axes): axes_M → y, x, z
+  // (extents within 2 % of each other count as equal: of those axes, the smallest turn decides
+  // which goes where, so a sphere or an aligned can is not turned)
 };
 // @throws std::invalid_argument if the mesh encloses no volume.
 MeshPrincipalAxes mesh_principal_axes(const TriangleMesh& mesh);

@@ -236,25 +236,74 @@ MeshPrincipalAxes mesh_principal_axes(const TriangleMesh& mesh) {
     extent[static_cast<size_t>(k)] = hi - lo;
   }
   std::sort(order.begin(), order.end(), [&](int i, int j) { return extent[static_cast<size_t>(i)] < extent[static_cast<size_t>(j)]; });
-  Eigen::Matrix3d R;  // R · axis = its target: the middle axis → x, the shortest → y, the longest → z
-  constexpr int kTargetRow[3] = {1, 0, 2};  // of the axes sorted shortest first
-  for (int k = 0; k < 3; ++k) {
-    const Eigen::Vector3d e = eig.eigenvectors().col(order[static_cast<size_t>(k)]);
-    R.row(kTargetRow[k]) = e.transpose();
-    out.axes_M[static_cast<size_t>(k)] = {e.x(), e.y(), e.z()};
+  // R · axis = its target: the middle axis → x, the shortest → y, the longest → z. Axes whose
+  // extents differ by less than kTie are interchangeable (a can's two across, all three of a
+  // sphere): among the assignments the extents allow, and the sign choices that keep R proper,
+  // the smallest turn wins (the largest trace: trace = 1 + 2 cos(angle)), so a mesh already
+  // aligned is left alone.
+  constexpr double kTie = 0.02;
+  constexpr int kRowOfRank[3] = {1, 0, 2};  // target row of the shortest, middle, longest axis
+  for (int k = 0; k < 3; ++k)
     out.extent_m[static_cast<size_t>(k)] = extent[static_cast<size_t>(order[static_cast<size_t>(k)])];
+  auto clearly_shorter = [&](int i, int j) {  // sorted axes i, j
+    return out.extent_m[static_cast<size_t>(i)] < (1.0 - kTie) * out.extent_m[static_cast<size_t>(j)];
+  };
+  // the sorted axes; within a tie any direction of their plane is a principal axis: take the
+  // file's axis nearest the plane and its perpendicular there (all three tie: the file's axes)
+  std::array<Eigen::Vector3d, 3> sorted_axes;
+  for (int k = 0; k < 3; ++k) sorted_axes[static_cast<size_t>(k)] = eig.eigenvectors().col(order[static_cast<size_t>(k)]);
+  auto tie = [&](int i, int j) { return !clearly_shorter(i, j) && !clearly_shorter(j, i); };
+  if (tie(0, 1) && tie(1, 2) && tie(0, 2)) {
+    for (int k = 0; k < 3; ++k) sorted_axes[static_cast<size_t>(k)] = Eigen::Vector3d::Unit(k);
+  } else {
+    for (int i = 0; i < 2; ++i) {
+      const int j = i + 1;  // (sorted: only neighbours can tie without all three tying)
+      if (!tie(i, j)) continue;
+      const Eigen::Vector3d n = sorted_axes[static_cast<size_t>(i)].cross(sorted_axes[static_cast<size_t>(j)]).normalized();
+      Eigen::Vector3d u = Eigen::Vector3d::Zero();
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector3d p = Eigen::Vector3d::Unit(k) - n * n(k);  // file axis k in the plane
+        if (p.norm() > u.norm()) u = p;
+      }
+      u.normalize();
+      sorted_axes[static_cast<size_t>(i)] = u;
+      sorted_axes[static_cast<size_t>(j)] = n.cross(u);
+    }
   }
-  // right-handed, then of the four sign choices that stay so, the smallest turn (the largest
-  // trace: trace = 1 + 2 cos(angle)), so a mesh already aligned is left alone
-  R.row(2) = R.row(0).cross(R.row(1));
-  const Eigen::Matrix3d candidates[4] = {R, Eigen::Vector3d(-1, -1, 1).asDiagonal() * R,
-                                         Eigen::Vector3d(-1, 1, -1).asDiagonal() * R,
-                                         Eigen::Vector3d(1, -1, -1).asDiagonal() * R};
-  for (const Eigen::Matrix3d& candidate : candidates)
-    if (candidate.trace() > R.trace() + 1e-12) R = candidate;
-  for (int k = 0; k < 3; ++k) {  // the axes with the signs chosen
-    const int row = kTargetRow[k];
-    out.axes_M[static_cast<size_t>(k)] = {R(row, 0), R(row, 1), R(row, 2)};
+  Eigen::Matrix3d R = Eigen::Matrix3d::Zero();
+  double best_trace = -std::numeric_limits<double>::infinity();
+  std::array<int, 3> rank{0, 1, 2};
+  do {
+    bool allowed = true;  // a clearly shorter axis keeps a lower rank
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        if (clearly_shorter(i, j) && rank[static_cast<size_t>(i)] > rank[static_cast<size_t>(j)]) allowed = false;
+    if (!allowed) continue;
+    Eigen::Matrix3d M;
+    for (int k = 0; k < 3; ++k)
+      M.row(kRowOfRank[rank[static_cast<size_t>(k)]]) = sorted_axes[static_cast<size_t>(k)].transpose();
+    if (M.determinant() < 0.0) M.row(2) *= -1.0;
+    const Eigen::Matrix3d candidates[4] = {M, Eigen::Vector3d(-1, -1, 1).asDiagonal() * M,
+                                           Eigen::Vector3d(-1, 1, -1).asDiagonal() * M,
+                                           Eigen::Vector3d(1, -1, -1).asDiagonal() * M};
+    for (const Eigen::Matrix3d& candidate : candidates)
+      if (candidate.trace() > best_trace + 1e-12) {
+        best_trace = candidate.trace();
+        R = candidate;
+      }
+  } while (std::next_permutation(rank.begin(), rank.end()));
+  // the axes as R maps them (signs chosen) in the order of their targets' rank, and the mesh's
+  // extent along each
+  for (int r = 0; r < 3; ++r) {
+    const int row = kRowOfRank[r];
+    out.axes_M[static_cast<size_t>(r)] = {R(row, 0), R(row, 1), R(row, 2)};
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const Vec3& v : mesh.vertices) {
+      const double p = R(row, 0) * v.x + R(row, 1) * v.y + R(row, 2) * v.z;
+      lo = std::min(lo, p);
+      hi = std::max(hi, p);
+    }
+    out.extent_m[static_cast<size_t>(r)] = hi - lo;
   }
   // R = Rx(γ) Ry(β) Rz(α): row 0 = (cβ cα, −cβ sα, sβ), R12 = −sγ cβ, R22 = cγ cβ
   const double beta = std::asin(std::clamp(R(0, 2), -1.0, 1.0));

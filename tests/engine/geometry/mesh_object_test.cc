@@ -259,6 +259,14 @@ TEST(MeshPrincipalAxes, TurnAnyBoxOntoItsEdgesLongestAlongZ) {
     EXPECT_NEAR(r.max_m.z - r.min_m.z, 0.07, 1e-12);
     EXPECT_NEAR(r.max_m.z + r.min_m.z, 0.0, 1e-12);  // centred by the origin rule
   }
+  // axes of equal extent are interchangeable: a sphere, and a cylinder along z however it is
+  // turned about its axis, need no turn (not an arbitrary one)
+  EXPECT_TRUE(mesh_principal_axes(make_icosphere(0.02, 3)).rotations.empty());
+  for (const double about_z : {0.0, 37.0}) {
+    LoadedMesh c{"", make_cylinder_mesh(0.03, 0.05, 64), {}, {}};
+    place_mesh(c, mesh_placement(c.mesh, {{Axis3::z, about_z}}, MeshOrigin::file));
+    EXPECT_TRUE(mesh_principal_axes(c.mesh).rotations.empty()) << about_z;
+  }
   // already so: no turn; a quarter turn about z away: one turn of 90°
   EXPECT_TRUE(mesh_principal_axes(make_box_mesh(0.02, 0.01, 0.035)).rotations.empty());
   const MeshPrincipalAxes quarter = mesh_principal_axes(make_box_mesh(0.01, 0.02, 0.035));
