@@ -266,14 +266,8 @@ int cmd_import_mesh(ImportMeshOptions o) {
     throw UsageError("--origin " + o.origin + ": allowed file, centroid, bounds_centre");
   const MeshOrigin origin =
       o.origin == "centroid" ? MeshOrigin::centroid : o.origin == "bounds_centre" ? MeshOrigin::bounds_centre : MeshOrigin::file;
-  LoadedMesh mesh = load_mesh(o.file, scale);
   MeshPlacement X_OM;
-  try {
-    X_OM = mesh_placement(mesh.mesh, rotations, origin);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(o.file + ": --origin centroid: " + e.what() + "; allowed: --origin file or bounds_centre");
-  }
-  place_mesh(mesh, X_OM);
+  const LoadedMesh mesh = load_placed_mesh(o.file, scale, rotations, origin, &X_OM);
   for (const std::string& w : mesh.warnings) std::fprintf(stderr, "haptex import-mesh: warning: %s\n", w.c_str());
   const MeshReport r = inspect_mesh(mesh.mesh);
   std::printf("mesh: %s (scale %g)\n", o.file.c_str(), scale);

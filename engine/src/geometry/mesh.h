@@ -62,6 +62,12 @@ MeshPlacement mesh_placement(const TriangleMesh& mesh_M, const std::vector<MeshR
 // orientation: outward stays outward).
 void place_mesh(LoadedMesh& mesh, const MeshPlacement& X_OM);
 
+// load_mesh(path, scale), then placed by mesh_placement(rotations, origin); the placement is
+// returned in *X_OM (for a collision file that must follow). @throws as load_mesh, and an
+// InputError naming the file when origin centroid finds no volume.
+LoadedMesh load_placed_mesh(const std::string& path, double scale, const std::vector<MeshRotation>& rotations,
+                            MeshOrigin origin, MeshPlacement* X_OM = nullptr);
+
 // The principal axes of the solid a closed mesh bounds (eigenvectors of its second moments about
 // the volume's centroid, uniform density), sorted by the mesh's extent along them, shortest first;
 // and the smallest turn that puts the longest axis normal to the hand plane (z), the shortest

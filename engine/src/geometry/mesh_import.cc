@@ -319,4 +319,18 @@ LoadedMesh load_mesh(const std::string& path, double scale, const MeshLimits& li
   return out;
 }
 
+LoadedMesh load_placed_mesh(const std::string& path, double scale, const std::vector<MeshRotation>& rotations,
+                            MeshOrigin origin, MeshPlacement* X_OM) {
+  LoadedMesh mesh = load_mesh(path, scale);
+  MeshPlacement X;
+  try {
+    X = mesh_placement(mesh.mesh, rotations, origin);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(path + ": the centroid origin: " + e.what() + "; allowed: origin file or bounds_centre");
+  }
+  place_mesh(mesh, X);
+  if (X_OM) *X_OM = X;
+  return mesh;
+}
+
 }  // namespace haptex

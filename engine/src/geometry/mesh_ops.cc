@@ -223,18 +223,18 @@ MeshPrincipalAxes mesh_principal_axes(const TriangleMesh& mesh) {
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(second);  // (same axes as the inertia's)
   MeshPrincipalAxes out;
   out.centroid_m = mp.com_m;
-  std::array<int, 3> order{0, 1, 2};
-  std::array<double, 3> extent{};
-  for (int k = 0; k < 3; ++k) {
-    const Eigen::Vector3d e = eig.eigenvectors().col(k);
+  auto extent_along = [&mesh](const Eigen::Vector3d& e) {  // max − min projection of the vertices
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (const Vec3& v : mesh.vertices) {
       const double p = e.x() * v.x + e.y() * v.y + e.z() * v.z;
       lo = std::min(lo, p);
       hi = std::max(hi, p);
     }
-    extent[static_cast<size_t>(k)] = hi - lo;
-  }
+    return hi - lo;
+  };
+  std::array<int, 3> order{0, 1, 2};
+  std::array<double, 3> extent{};
+  for (int k = 0; k < 3; ++k) extent[static_cast<size_t>(k)] = extent_along(eig.eigenvectors().col(k));
   std::sort(order.begin(), order.end(), [&](int i, int j) { return extent[static_cast<size_t>(i)] < extent[static_cast<size_t>(j)]; });
   // R · axis = its target: the middle axis → x, the shortest → y, the longest → z. Axes whose
   // extents differ by less than kTie are interchangeable (a can's two across, all three of a
@@ -297,13 +297,7 @@ MeshPrincipalAxes mesh_principal_axes(const TriangleMesh& mesh) {
   for (int r = 0; r < 3; ++r) {
     const int row = kRowOfRank[r];
     out.axes_M[static_cast<size_t>(r)] = {R(row, 0), R(row, 1), R(row, 2)};
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (const Vec3& v : mesh.vertices) {
-      const double p = R(row, 0) * v.x + R(row, 1) * v.y + R(row, 2) * v.z;
-      lo = std::min(lo, p);
-      hi = std::max(hi, p);
-    }
-    out.extent_m[static_cast<size_t>(r)] = hi - lo;
+    out.extent_m[static_cast<size_t>(r)] = extent_along(R.row(row).transpose());
   }
   // R = Rx(γ) Ry(β) Rz(α): row 0 = (cβ cα, −cβ sα, sβ), R12 = −sγ cβ, R22 = cγ cβ
   const double beta = std::asin(std::clamp(R(0, 2), -1.0, 1.0));

@@ -29,24 +29,6 @@ PrimitiveConfig hull_part(const TriangleMesh& piece) {
   return p;
 }
 
-// The object's mesh in its frame O (rotations and origin applied), and the placement that put it
-// there, which its collision file gets too.
-struct PlacedMesh {
-  LoadedMesh mesh;
-  MeshPlacement X_OM;
-};
-
-PlacedMesh load_placed_mesh(const MeshConfig& mc) {
-  PlacedMesh placed{load_mesh(mc.file, mc.scale_to_m()), {}};
-  try {
-    placed.X_OM = mesh_placement(placed.mesh.mesh, mc.rotations, mc.origin);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(mc.file + ": origin: centroid: " + e.what() + "; allowed: origin file or bounds_centre");
-  }
-  place_mesh(placed.mesh, placed.X_OM);
-  return placed;
-}
-
 // The corners of a sampled outline: every stretch where the curvature stays above
 // kCornerCurvature_1_m (a radius under 10 mm, much tighter than the pads) and the tangent turns by
 // at least kCornerTurn_rad in all. One feature per stretch, where the turning reaches half its
@@ -54,7 +36,7 @@ PlacedMesh load_placed_mesh(const MeshConfig& mc) {
 // counter-clockwise). A scanned box's rounded edges are corners; a can's or a bottle's section has
 // none.
 constexpr double kCornerCurvature_1_m = 100.0;
-constexpr double kCornerTurn_rad = 30.0 * 3.14159265358979323846 / 180.0;
+constexpr double kCornerTurn_rad = 30.0 * kPi / 180.0;
 
 std::vector<TrueFeature> outline_corners(const SampledLoop& s) {
   std::vector<TrueFeature> corners;
@@ -118,8 +100,8 @@ std::vector<std::string> validate_mesh(const ObjectConfig& o) {
 ObjectGeometry build_mesh_geometry(const ObjectConfig& o) {
   const MeshConfig& mc = o.mesh;
   const double scale = mc.scale_to_m();
-  const PlacedMesh placed = load_placed_mesh(mc);
-  const LoadedMesh& mesh = placed.mesh;
+  MeshPlacement X_OM;
+  const LoadedMesh mesh = load_placed_mesh(mc.file, scale, mc.rotations, mc.origin, &X_OM);
   MeshMassProperties mp;
   try {
     mp = mesh_mass_properties(mesh.mesh);
@@ -142,7 +124,7 @@ ObjectGeometry build_mesh_geometry(const ObjectConfig& o) {
       break;
     case MeshCollision::file: {
       LoadedMesh pieces = load_mesh(mc.collision_file, scale);
-      place_mesh(pieces, placed.X_OM);
+      place_mesh(pieces, X_OM);
       for (const TriangleMesh& p : pieces.pieces) g.parts.push_back(hull_part(p));
       for (const PrimitiveConfig& p : g.parts)
         for (const Vec3& v : p.points_O)
@@ -162,7 +144,7 @@ ObjectGeometry build_mesh_geometry(const ObjectConfig& o) {
 
 TrueContour mesh_true_contour(const ObjectConfig& o, double spacing_m) {
   const MeshConfig& mc = o.mesh;
-  const LoadedMesh mesh = load_placed_mesh(mc).mesh;
+  const LoadedMesh mesh = load_placed_mesh(mc.file, mc.scale_to_m(), mc.rotations, mc.origin);
   // The pads touch the mesh anywhere in the slab |z| <= kFingertipPadDepth_m / 2 (a scanned
   // object is no prism: the banana's section at z = 0 lies 3-8 mm inside where the pads touch
   // it). So the truth is the outline of the slab: the union of its sections, taken every

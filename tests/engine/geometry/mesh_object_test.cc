@@ -319,7 +319,7 @@ TEST(MeshObject, RotationsAndOriginPlaceTheFileInTheObjectFrame) {
     (void)build_object_geometry(f);
     FAIL() << "a centroid of no volume was accepted";
   } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), StartsWith(f.mesh.file + ": origin: centroid: the mesh encloses no volume"));
+    EXPECT_THAT(e.what(), StartsWith(f.mesh.file + ": the centroid origin: the mesh encloses no volume"));
   }
 }
 
