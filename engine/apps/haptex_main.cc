@@ -3,7 +3,7 @@
 //   haptex validate EXP.yaml [--set key.path=value]...
 //   haptex plugins
 //   haptex import-mesh FILE [--scale S] [--units m|cm|mm] [--name N] [--out objects/N.yaml]
-//                      [--collision hull|decomposition|file:PATH] [--mass KG]
+//                      [--collision hull|decomposition|slabs|file:PATH] [--mass KG]
 //   haptex sweep plan|run|merge|submit ...   (apps/sweep_commands.h)
 //   haptex report DIR [--out FILE] [--metric M] [--x AXIS] [--y AXIS]   (run or sweep directory)
 // Exit codes: 0 ok; 1 the run failed; 2 usage error; 3 invalid experiment or config;
@@ -33,6 +33,7 @@
 #include <sstream>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -341,17 +342,19 @@ int cmd_import_mesh(ImportMeshOptions o) {
   // mass lies far from z = 0 is held off its middle (translate the mesh in z to centre it)
   std::printf("  hand plane z = 0: %.1f mm from the centre of mass (the pads span |z| <= %.0f mm)\n", -1e3 * mp.com_m.z,
               0.5e3 * kFingertipPadDepth_m);
+  // the ground truth scoring uses: the outline over the pads' depth (objects.h, true_contour)
+  ObjectConfig truth;
+  truth.shape = ObjectShape::mesh;
+  truth.mesh.file = o.file;
+  truth.mesh.scale = scale;
+  truth.mesh.rotations = rotations;
+  truth.mesh.origin = origin;
+  truth.mass_kg = 1.0;
+  std::optional<TrueContour> contour;
   {
-    // the ground truth scoring uses: the outline over the pads' depth (objects.h, true_contour)
-    ObjectConfig truth;
-    truth.shape = ObjectShape::mesh;
-    truth.mesh.file = o.file;
-    truth.mesh.scale = scale;
-    truth.mesh.rotations = rotations;
-    truth.mesh.origin = origin;
-    truth.mass_kg = 1.0;
     try {
-      const TrueContour c = true_contour(truth, 2e-4);
+      contour = true_contour(truth, 2e-4);
+      const TrueContour& c = *contour;
       Vec2 lo = c.points_O.front(), hi = lo;
       for (const Vec2& p : c.points_O) {
         lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
@@ -376,8 +379,40 @@ int cmd_import_mesh(ImportMeshOptions o) {
     std::printf("  collision: %zu convex pieces (the file's own objects)\n", mesh.pieces.size());
   } else if (o.collision == "hull") {
     std::printf("  collision: one convex hull%s\n", section.loops.size() == 1 ? "" : " (the section has several loops: consider a decomposition)");
-  } else {
-    throw UsageError("--collision " + o.collision + ": allowed hull, decomposition, file:<path>");
+  } else if (o.collision != "slabs") {
+    throw UsageError("--collision " + o.collision + ": allowed hull, decomposition, slabs, file:<path>");
+  }
+  if (contour) {
+    // What the pads will feel against what the scoring calls the truth: the collision pieces'
+    // signed distance at each true-contour point, the smallest over the pads' slab (the outline
+    // there). > 0: the collision surface lies inside the truth; < 0: it stands out.
+    truth.mesh.collision = o.collision == "hull"            ? MeshCollision::hull
+                           : o.collision == "decomposition" ? MeshCollision::decomposition
+                           : o.collision == "slabs"         ? MeshCollision::slabs
+                                                            : MeshCollision::file;
+    truth.mesh.collision_file = collision_file;
+    try {
+      const ObjectGeometry geometry = build_object_geometry(truth);
+      const ObjectDistanceField field(geometry);
+      if (o.collision == "slabs") std::printf("  collision: %zu convex slabs along z\n", geometry.parts.size());
+      constexpr int kSlabSamples = 17;
+      double sum = 0.0, inside_max = 0.0, outside_max = 0.0;
+      for (const Vec2& p : contour->points_O) {
+        double d = std::numeric_limits<double>::infinity();
+        for (int k = 0; k < kSlabSamples; ++k) {
+          const double z = (-0.5 + static_cast<double>(k) / (kSlabSamples - 1)) * kFingertipPadDepth_m;
+          d = std::min(d, field.signed_distance_m(p.x, p.y, z));
+        }
+        sum += std::abs(d);
+        inside_max = std::max(inside_max, d);
+        outside_max = std::max(outside_max, -d);
+      }
+      std::printf("  collision surface against the true contour over the pads' slab: mean %.2f mm, up to %.2f mm "
+                  "inside and %.2f mm outside it\n",
+                  1e3 * sum / static_cast<double>(contour->points_O.size()), 1e3 * inside_max, 1e3 * outside_max);
+    } catch (const std::exception& e) {
+      std::printf("  collision surface: not compared (%s)\n", e.what());
+    }
   }
 
   if (o.name.empty()) o.name = fs::path(o.file).stem().string();
@@ -441,7 +476,8 @@ int main(int argc, char** argv) {
   import_mesh->add_option("--units", mesh_options.units, "unit of the file: m, cm or mm (default m)");
   import_mesh->add_option("--name", mesh_options.name, "object name (default the file's stem)");
   import_mesh->add_option("--out", mesh_options.out, "object file to write (default objects/<name>.yaml)");
-  import_mesh->add_option("--collision", mesh_options.collision, "hull, decomposition or file:<convex pieces OBJ>");
+  import_mesh->add_option("--collision", mesh_options.collision,
+                          "hull, decomposition, slabs (one hull per slab along z) or file:<convex pieces OBJ>");
   import_mesh->add_option("--mass", mesh_options.mass_kg, "mass in kg (default volume x 1000 kg/m^3)");
   import_mesh->add_option("--friction", mesh_options.friction, "friction_static and friction_kinetic (default 1)");
   import_mesh->add_option("--rotate", mesh_options.rotate,

@@ -12,6 +12,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <tuple>
 #include <unistd.h>
 
 namespace haptex::test {
@@ -101,6 +103,38 @@ TEST(ImportMeshCommand, RotationsAndOriginAreAppliedReportedAndWritten) {
   EXPECT_EQ(b.exit_code, 2) << b.output;
   EXPECT_NE(b.output.find("--origin middle: allowed file, centroid, bounds_centre"), std::string::npos) << b.output;
   EXPECT_FALSE(std::filesystem::exists(out + "_bad"));
+  std::filesystem::remove_all(dir);
+}
+
+// The report compares the collision surface with the true contour over the pads' slab. The
+// mustard bottle tapers along its length: its shipped V-HACD pieces (4, of 13-16 vertices) stand
+// out of and sink into the scan by more than 2 mm where the pads touch, one hull stands 4 mm out;
+// --collision slabs (one hull per slab along z) follows it within 0.2 mm, and is written.
+TEST(ImportMeshCommand, ReportsHowFarTheCollisionSurfaceIsFromTheTruth) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("haptex_import_slabs_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const std::string out = (dir / "bottle.yaml").string();
+  const std::string folder = kYcb + "/YcbMustardBottle";
+  const std::string label = "collision surface against the true contour over the pads' slab: mean ";
+  auto report = [&](const std::string& collision) {
+    const CommandResult r = run_command(kHaptex + " import-mesh " + folder + "/textured_simple_reoriented.obj --collision " +
+                                        collision + " --mass 0.603 --out " + out);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    const size_t at = r.output.find(label);
+    EXPECT_NE(at, std::string::npos) << r.output;
+    const std::string line = at == std::string::npos ? "" : r.output.substr(at, r.output.find('\n', at) - at);
+    return std::make_tuple(number_after(line, "up to "), number_after(line, "mm inside and "), line, r.output);
+  };
+  const auto [vhacd_inside, vhacd_outside, vhacd_line, vhacd_out] = report("file:" + folder + "/collision_vhacd.obj");
+  EXPECT_GT(vhacd_inside, 2.0) << vhacd_line;
+  EXPECT_GT(vhacd_outside, 2.0) << vhacd_line;
+  const auto [hull_inside, hull_outside, hull_line, hull_out] = report("hull");
+  EXPECT_GT(hull_outside, 3.0) << hull_line;
+  const auto [slab_inside, slab_outside, slab_line, slab_out] = report("slabs");
+  EXPECT_LT(slab_inside, 0.2) << slab_line;
+  EXPECT_LT(slab_outside, 0.2) << slab_line;
+  EXPECT_NE(slab_out.find("convex slabs along z"), std::string::npos) << slab_out;
+  EXPECT_NE(read_file(out).find("collision: \"slabs\""), std::string::npos) << read_file(out);
   std::filesystem::remove_all(dir);
 }
 

@@ -132,8 +132,13 @@ struct MeshRotation {
 enum class MeshOrigin { file, centroid, bounds_centre };
 // hull: one convex hull of the whole mesh (for convex objects); decomposition: one convex hull per
 // object/group/mesh of the file itself (a file that is already a convex decomposition); file: one
-// convex hull per object/group of `collision_file` (e.g. a V-HACD collision_vhacd.obj).
-enum class MeshCollision { hull, decomposition, file };
+// convex hull per object/group of `collision_file` (e.g. a V-HACD collision_vhacd.obj); slabs:
+// the mesh cut by planes normal to z (the hand plane's normal) and one convex hull per slab, the
+// slab |z| <= kFingertipPadDepth_m / 2 where the pads touch being one of them (for an object
+// that is convex in every section but not along z, such as a bottle: where the pads touch, the
+// collision surface is then the outline the ground truth is taken from, exactly where that
+// outline is convex).
+enum class MeshCollision { hull, decomposition, file, slabs };
 
 struct MeshConfig {
   std::string file;                 // the mesh; resolved by the loader (relative to the object file)

@@ -41,7 +41,7 @@
 //                                  # kind: ridge | groove
 //     mesh: {file: scan.obj, scale: 1, units: m, collision: hull,   # mesh only; collision:
 //            rotations: [{axis: z, angle_deg: -70}, {axis: y, angle_deg: -90}],  # hull |
-//            origin: centroid}     # decomposition | file:<path>; origin: file | centroid |
+//            origin: centroid}     # decomposition | slabs | file:<path>; origin: file | centroid |
 //                                  # bounds_centre; the rotations turn the file's coordinates
 //                                  # about fixed axes, in order, before the origin moves
 //     parts:                       # compound only; kind: sphere | cylinder | box
@@ -347,7 +347,7 @@ class Reader {
   }
 
   void read(const YAML::Node& n, const Site& s, MeshCollisionField out) {
-    const std::string allowed = "; allowed: hull, decomposition, file:<path of a convex decomposition>";
+    const std::string allowed = "; allowed: hull, decomposition, slabs, file:<path of a convex decomposition>";
     if (!n.IsScalar()) return fail(s, "expected a mesh collision, got " + describe(n) + allowed);
     const std::string v = n.Scalar();
     if (v.rfind("file:", 0) == 0) {
@@ -356,9 +356,11 @@ class Reader {
       out.file = resolve_mesh_file(name, s);
       return set(s, out.mode, MeshCollision::file);
     }
-    if (v == "hull" || v == "decomposition") {
+    if (v == "hull" || v == "decomposition" || v == "slabs") {
       out.file.clear();
-      return set(s, out.mode, v == "hull" ? MeshCollision::hull : MeshCollision::decomposition);
+      return set(s, out.mode, v == "hull"            ? MeshCollision::hull
+                              : v == "decomposition" ? MeshCollision::decomposition
+                                                     : MeshCollision::slabs);
     }
     fail(s, "'" + v + "' is not a mesh collision" + allowed);
   }

@@ -71,14 +71,15 @@ struct EnumNames<MeshOrigin> {
       {"file", MeshOrigin::file}, {"centroid", MeshOrigin::centroid}, {"bounds_centre", MeshOrigin::bounds_centre}};
 };
 
-// `collision:` of a mesh is hull | decomposition | file:<path>; the names without the path.
+// `collision:` of a mesh is hull | decomposition | slabs | file:<path>; the names without the path.
 template <>
 struct EnumNames<MeshCollision> {
   static constexpr std::string_view noun = "mesh collision";
   static constexpr std::pair<std::string_view, MeshCollision> values[] = {
       {"hull", MeshCollision::hull},
       {"decomposition", MeshCollision::decomposition},
-      {"file", MeshCollision::file}};
+      {"file", MeshCollision::file},
+      {"slabs", MeshCollision::slabs}};
 };
 
 // A file named by a mesh key: the reader resolves it against the folder of the YAML file that

@@ -122,6 +122,18 @@ struct MeshSection {
 };
 MeshSection slice_mesh(const TriangleMesh& mesh, double z_plane = 0.0);
 
+// The points whose convex hull is the convex hull of the part of the solid between the planes
+// z = z_low and z = z_high (z_low < z_high): the mesh's vertices in that slab and the points where
+// its edges cross the two planes (each edge once). Empty when the mesh does not reach the slab.
+std::vector<Vec3> slab_points(const TriangleMesh& mesh, double z_low, double z_high);
+
+// The planes that cut a mesh spanning [z_min, z_max] into slabs for collision: one slab
+// |z| <= centre_half_m about the hand plane (where the pads touch), then slabs of thickness_m
+// outward until the mesh ends (the outermost ones end at z_min / z_max). Sorted ascending; a
+// mesh that does not cross z = 0 gets slabs of thickness_m from z_min. @pre thickness_m > 0,
+// centre_half_m > 0, z_min < z_max.
+std::vector<double> slab_planes(double z_min, double z_max, double centre_half_m, double thickness_m);
+
 // Signed area (> 0 counter-clockwise) of a closed polyline.
 double polygon_area(const std::vector<Vec2>& loop);
 

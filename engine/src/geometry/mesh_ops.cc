@@ -381,6 +381,47 @@ MeshSection slice_mesh(const TriangleMesh& mesh, double z_plane) {
   return out;
 }
 
+std::vector<Vec3> slab_points(const TriangleMesh& mesh, double z_low, double z_high) {
+  std::vector<Vec3> points;
+  for (const Vec3& v : mesh.vertices)
+    if (v.z >= z_low && v.z <= z_high) points.push_back(v);
+  const double planes[2] = {z_low, z_high};
+  for (const auto& t : mesh.triangles) {
+    for (int e = 0; e < 3; ++e) {
+      // every edge twice (once per triangle): duplicates do not change a hull, and skipping by
+      // direction would lose edges of an inconsistently oriented mesh
+      const Vec3& p = mesh.vertices[t[e]];
+      const Vec3& q = mesh.vertices[t[(e + 1) % 3]];
+      for (double z : planes) {
+        if ((p.z - z) * (q.z - z) >= 0.0) continue;  // same side, or a vertex on the plane (kept above)
+        const double s = (z - p.z) / (q.z - p.z);
+        points.push_back({p.x + s * (q.x - p.x), p.y + s * (q.y - p.y), z});
+      }
+    }
+  }
+  return points;
+}
+
+std::vector<double> slab_planes(double z_min, double z_max, double centre_half_m, double thickness_m) {
+  if (!(thickness_m > 0.0) || !(centre_half_m > 0.0) || !(z_min < z_max))
+    throw std::invalid_argument("slab_planes: need thickness > 0, centre half > 0 and z_min < z_max");
+  // a slab thinner than this at either end joins its neighbour
+  const double sliver_m = 0.25 * thickness_m;
+  std::vector<double> planes{z_min};
+  const double reach_m = std::max(std::abs(z_min), std::abs(z_max));
+  const auto steps = static_cast<long>(std::ceil((reach_m - centre_half_m) / thickness_m));
+  std::vector<double> inner;
+  for (long k = 0; k <= std::max(0L, steps); ++k) {
+    const double z = centre_half_m + static_cast<double>(k) * thickness_m;
+    for (double zp : {-z, z})
+      if (zp > z_min + sliver_m && zp < z_max - sliver_m) inner.push_back(zp);
+  }
+  std::sort(inner.begin(), inner.end());
+  planes.insert(planes.end(), inner.begin(), inner.end());
+  planes.push_back(z_max);
+  return planes;
+}
+
 double polygon_area(const std::vector<Vec2>& loop) {
   double a = 0.0;
   for (size_t i = 0; i < loop.size(); ++i) {

@@ -83,6 +83,11 @@ std::vector<TrueFeature> outline_corners(const SampledLoop& s) {
   return corners;
 }
 
+// collision: slabs cuts the mesh outside the pads' slab into slabs this thick: as thick as the
+// pads' slab, so a bottle's taper costs at most a slab's worth of bulge where the palm or a link
+// meets it, with a dozen pieces for a 20 cm object.
+constexpr double kCollisionSlabThickness_m = kFingertipPadDepth_m;
+
 }  // namespace
 
 std::vector<std::string> validate_mesh(const ObjectConfig& o) {
@@ -122,6 +127,22 @@ ObjectGeometry build_mesh_geometry(const ObjectConfig& o) {
     case MeshCollision::decomposition:
       for (const TriangleMesh& p : mesh.pieces) g.parts.push_back(hull_part(p));
       break;
+    case MeshCollision::slabs: {
+      double z_min = mesh.mesh.vertices.front().z, z_max = z_min;
+      for (const Vec3& v : mesh.mesh.vertices) {
+        z_min = std::min(z_min, v.z);
+        z_max = std::max(z_max, v.z);
+      }
+      const std::vector<double> planes =
+          slab_planes(z_min, z_max, 0.5 * kFingertipPadDepth_m, kCollisionSlabThickness_m);
+      for (size_t k = 0; k + 1 < planes.size(); ++k) {
+        PrimitiveConfig p;
+        p.kind = PrimitiveKind::convex_hull;
+        p.points_O = slab_points(mesh.mesh, planes[k], planes[k + 1]);
+        if (p.points_O.size() >= 4) g.parts.push_back(std::move(p));  // a slab the mesh only grazes
+      }
+      break;
+    }
     case MeshCollision::file: {
       LoadedMesh pieces = load_mesh(mc.collision_file, scale);
       place_mesh(pieces, X_OM);

@@ -449,6 +449,20 @@ TEST(ExperimentMesh, RotationsAndOriginAreReadAndChecked) {
               ElementsAre("x.yaml:6:64: object.mesh.rotations[1].angle_deg: 400 is out of range; allowed [-360, 360] deg"));
 }
 
+// collision: slabs is read and written back; an unknown collision lists every allowed one.
+TEST(ExperimentMesh, SlabsCollisionIsReadWrittenBackAndListedWhenWrong) {
+  const std::string mesh =
+      std::string(HAPTEX_SOURCE_DIR) + "/../shared/testdata/meshes/ycb/YcbMustardBottle/textured_simple_reoriented.obj";
+  const std::string head = "seed: 1\nobject:\n  shape: mesh\n  mesh:\n    file: " + mesh + "\n";
+  const ExperimentConfig c = load_experiment_from_string(head + "    collision: slabs\n", "x.yaml");
+  EXPECT_EQ(c.scene.object.mesh.collision, MeshCollision::slabs);
+  EXPECT_EQ(load_experiment_from_string(resolved_yaml(c), "resolved.yaml").scene.object.mesh.collision,
+            MeshCollision::slabs);
+  EXPECT_THAT(problems(head + "    collision: slices\n"),
+              ElementsAre("x.yaml:6:16: object.mesh.collision: 'slices' is not a mesh collision; allowed: hull, "
+                          "decomposition, slabs, file:<path of a convex decomposition>"));
+}
+
 TEST(ExperimentObjectFile, AnObjectFileCannotNameAnotherFile) {
   EXPECT_THAT(file_problems("nested_object_file.yaml"),
               ElementsAre(kData + "objects/names_a_file.yaml:1:1: object.file: not allowed inside an object "

@@ -11,7 +11,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace haptex {
 namespace {
@@ -183,6 +185,43 @@ TEST(MeshObject, ConcaveLRestsOnThePalm) {
   EXPECT_NEAR(v.X_WO.theta_rad, 0.0, 1e-3);
   EXPECT_NEAR(v.V_WO.vx_m_s, 0.0, 1e-3);
   EXPECT_NEAR(v.V_WO.vy_m_s, 0.0, 1e-3);
+}
+
+// A spool: radius 20 mm over |z| < 20 mm (the pads' slab inside it), 30 mm rims out to |z| = 50 mm.
+// One hull bridges the waist (its section at z = 0 is the rims' 30 mm circle); collision: slabs
+// gives one hull per slab, [-50, -40, -24, -8, 8, 24, 40, 50] mm, so where the pads touch the
+// collision surface is the 20 mm waist the true contour has. (A slab's hull still bridges a step
+// inside it: the slab from 8 to 24 mm is a cone from the waist to the rim.)
+TEST(MeshObject, SlabsFollowAWaistThatOneHullBridges) {
+  ScratchDir dir("spool");
+  const std::vector<Vec2> profile_zr = {{-0.05, 0.03}, {-0.02, 0.03}, {-0.02, 0.02},
+                                        {0.02, 0.02},  {0.02, 0.03},  {0.05, 0.03}};
+  ObjectConfig o = mesh_object(dir.write("spool.obj", to_obj({test::revolve(profile_zr, 96)})));
+  const TrueContour c = true_contour(o);
+  double r_max = 0.0;
+  for (const Vec2& p : c.points_O) r_max = std::max(r_max, std::hypot(p.x, p.y));
+  EXPECT_NEAR(r_max, 0.02, 1e-6);
+
+  const ObjectGeometry hull = build_object_geometry(o);
+  o.mesh.collision = MeshCollision::slabs;
+  const ObjectGeometry slabs = build_object_geometry(o);
+  EXPECT_EQ(hull.parts.size(), 1u);
+  ASSERT_EQ(slabs.parts.size(), 7u);
+  // the mass properties are the visual mesh's either way
+  EXPECT_EQ(slabs.inertia_zz_kg_m2, hull.inertia_zz_kg_m2);
+  const ObjectDistanceField hull_field(hull), slab_field(slabs);
+  // 96 segments: a chord lies r (1 - cos(pi / 96)) = 11 um inside the circle
+  // (within |z| <= 4 mm, (25 mm, z) is nearer the waist than the next slab's cone, see below)
+  for (double z : {-0.004, 0.0, 0.004}) {
+    EXPECT_NEAR(slab_field.signed_distance_m(0.02, 0.0, z), 0.0, 2e-5) << z;
+    EXPECT_NEAR(slab_field.signed_distance_m(0.025, 0.0, z), 0.005, 2e-5) << z;
+    EXPECT_NEAR(hull_field.signed_distance_m(0.025, 0.0, z), -0.005, 2e-5) << z;
+  }
+  // at the slab's face the next slab's cone begins: (25 mm, 8 mm) lies 5 * 12 / sqrt(10^2 + 12^2)
+  // = 3.84 mm from the line from (r, z) = (20, 8) to (30, 20) mm
+  EXPECT_NEAR(slab_field.signed_distance_m(0.025, 0.0, 0.008), 0.005 * 12.0 / std::hypot(10.0, 12.0), 5e-5);
+  // beyond it the rims are there: inside a rim at z = 30 mm, radius 25 mm
+  EXPECT_LT(slab_field.signed_distance_m(0.025, 0.0, 0.03), 0.0);
 }
 
 TEST(MeshObject, ConvexHullSphereRestsOnThePalm) {

@@ -5,8 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
+#include <vector>
 
 namespace haptex {
 namespace {
@@ -170,6 +173,48 @@ TEST(MeshSlice, CylinderSectionHasTheRadiusAndCurvature) {
   RecordProperty("cylinder_max_curvature_rel_err", std::to_string(st.max_curvature_err));
   EXPECT_LT(st.max_radius_err, 1e-4 * r);
   EXPECT_LT(st.max_curvature_err, 0.01);
+}
+
+// Slab planes: the pads' slab |z| <= 8 mm, then 16 mm slabs outward, the ends at the mesh's own
+// extent; an end slab thinner than a quarter of the thickness joins its neighbour.
+TEST(MeshSlabs, PlanesCentreOnThePadsSlabAndStepOutward) {
+  const std::vector<double> a = slab_planes(-0.05, 0.05, 0.008, 0.016);
+  const std::vector<double> want = {-0.05, -0.04, -0.024, -0.008, 0.008, 0.024, 0.04, 0.05};
+  ASSERT_EQ(a.size(), want.size());
+  for (size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(a[i], want[i], 1e-15) << i;
+  // 0.043 - 0.040 = 3 mm < 4 mm: the last slab runs 24 to 43 mm
+  const std::vector<double> b = slab_planes(-0.05, 0.043, 0.008, 0.016);
+  EXPECT_NEAR(b[b.size() - 2], 0.024, 1e-15);
+  EXPECT_EQ(b.back(), 0.043);
+  // a mesh wholly above the hand plane: the same grid from its end
+  const std::vector<double> c = slab_planes(0.01, 0.05, 0.008, 0.016);
+  ASSERT_EQ(c.size(), 4u);
+  EXPECT_EQ(c[0], 0.01);
+  EXPECT_NEAR(c[1], 0.024, 1e-15);
+  EXPECT_NEAR(c[2], 0.04, 1e-15);
+  EXPECT_EQ(c[3], 0.05);
+  EXPECT_THROW(slab_planes(0.0, 0.01, 0.008, 0.0), std::invalid_argument);
+}
+
+// A slab's points: the edge crossings on its planes (a box taller than the slab has no vertex in
+// it) span exactly the box's section at each plane.
+TEST(MeshSlabs, PointsOfASlabThroughABoxAreItsSectionOnBothPlanes) {
+  const std::vector<Vec3> pts = slab_points(make_box_mesh(0.02, 0.01, 0.03), -0.008, 0.008);
+  ASSERT_FALSE(pts.empty());
+  double x_max = 0, y_max = 0;
+  int corners = 0;
+  for (const Vec3& p : pts) {
+    EXPECT_NEAR(std::abs(p.z), 0.008, 1e-15);
+    EXPECT_LE(std::abs(p.x), 0.02 + 1e-15);
+    EXPECT_LE(std::abs(p.y), 0.01 + 1e-15);
+    x_max = std::max(x_max, std::abs(p.x));
+    y_max = std::max(y_max, std::abs(p.y));
+    if (std::abs(std::abs(p.x) - 0.02) < 1e-15 && std::abs(std::abs(p.y) - 0.01) < 1e-15) ++corners;
+  }
+  EXPECT_GE(corners, 8);  // the four vertical edges, on both planes
+  // a slab that holds vertices keeps them; one beyond the mesh has no points
+  EXPECT_EQ(slab_points(make_box_mesh(0.02, 0.01, 0.03), 0.025, 0.04).size() >= 4, true);
+  EXPECT_TRUE(slab_points(make_box_mesh(0.02, 0.01, 0.03), 0.04, 0.05).empty());
 }
 
 TEST(MeshSlice, BoxSectionIsFlatWithFourCorners) {
