@@ -1,12 +1,15 @@
 # Exploration of the YCB mustard bottle (scanned mesh, objects/ycb/mustard_bottle.yaml), lying on
-# its side: an 83 x 55 mm oval section. The planner's model: a 34 mm circle (not the truth).
+# its side: an 89 x 50 mm oval section. The planner's model: a 34 mm circle (not the truth).
 # Real mass (603 g), forces as the can's file.
-# Measured: not explored. Phase 1 never lifts the bottle: the palm still carries 2-5 N of its 5.9 N
-# weight while the squeeze rises to 5-7 N, the bottle stays at the -8 deg it settled to, and the
-# grasp margin falls below stop_margin_deg at 0.35 s (with a 15 N squeeze a link touches it); the
-# rest of the run alternates phase 2/3 bypasses. Also at 300 g (--set object.mass_kg=0.3): turning
-# an oval about its centre on the palm would have to raise it 14 mm, which the circle model's
-# lift (lift_m 1.5 mm) does not.
+# Measured: not explored. The first phase 1 (planned -38 deg) turns the bottle only -4.8 deg
+# before the holding grasp's margin falls below stop_margin_deg (0.48 s): the fingers lift it off
+# the palm only for a moment (their vertical forces reach 5.3 N of its 5.9 N weight at 0.31 s, the
+# squeeze at its 8 N cap), and it rocks between -8 and +4 deg. Then 2 cycles of phases 2 and 3,
+# 3 bypasses and 5 grasps lost; the later phase 1s do not turn it (0.0, +0.2 deg); "no stable
+# grasp within the workspace" at 5.6 s, -1.6 deg, 20 % of the contour touched. Over hold force
+# 1.0/1.5/2.0 N x mass 550/603/650 g every run ends so within 0.55-5.6 s (-1.3 to -20.6 deg, 0-3
+# cycles). (With the scan's V-HACD pieces as collision the bottle sat on one of their facets at
+# -8.08 deg in every run and was never turned; objects/ycb/mustard_bottle.yaml now uses slabs.)
 #
 # Hand: the paper's hand scaled 1.5x for objects about 1.5x the paper's ball (links 67.5/52.5/37.5
 # mm, 9 mm link radius, pads 20 mm half-width; the right pad a round arc of 37.5 mm, 6 mm thick so
@@ -18,7 +21,7 @@
 # contact normal nearest 10 deg below horizontal (a lifting grasp) with every joint >= 40 deg inside
 # its limits; tests/integration/mesh_exploration_test.cc recomputes them.
 name: explore_ycb_mustard_bottle
-description: Three-phase exploration of the YCB mustard bottle (scanned mesh, 83 x 55 mm oval section), clockwise.
+description: Three-phase exploration of the YCB mustard bottle (scanned mesh, 89 x 50 mm oval section), clockwise.
 seed: 1
 duration_s: 120.0
 world:

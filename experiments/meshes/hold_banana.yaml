@@ -4,7 +4,7 @@
 # of the mesh at (0, 60 mm); the finger bases are moved out to x = +-50 mm so the pads
 # start clear of the object and close on it.
 name: hold_ycb_banana
-description: The paper's hand holds the YCB banana (scanned mesh) at 0.6 N per fingertip.
+description: The paper's hand, commanded to press 0.6 N per fingertip, does not hold the YCB banana (scanned mesh) still - it turns by up to 28 deg, slides along the pads, and at times neither pad touches it.
 seed: 1
 duration_s: 2.0
 world:

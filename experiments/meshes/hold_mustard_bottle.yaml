@@ -4,7 +4,7 @@
 # of the mesh at (0, 60 mm); the finger bases are moved out to x = +-60 mm so the pads
 # start clear of the object and close on it.
 name: hold_ycb_mustard_bottle
-description: The paper's hand holds the YCB mustard bottle (scanned mesh) at 4.5 N per fingertip.
+description: The paper's hand, commanded to press 4.5 N per fingertip, cannot hold the 603 g YCB mustard bottle (scanned mesh) - it slides out of the grasp and lands on the palm within 0.12 s.
 seed: 1
 duration_s: 2.0
 world:

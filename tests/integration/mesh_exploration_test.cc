@@ -168,8 +168,8 @@ TEST(MeshExploration, EndOnFoamBrickPivotsOntoItsCornerAndBypassesLikeThePapersS
 
 // What the side-lying brick and the bottle achieve now (not yet the paper's behaviour; see the
 // experiment files): the 28 g brick, 20° off its face, is thrown out of the grasp within the first
-// cycle, and the 603 g oval bottle is never lifted off the palm, so phase 1 does not turn it (it
-// only settles, about 8°) and the cycle alternates bypasses.
+// cycle, and the 603 g oval bottle is lifted off the palm only for a moment, so phase 1 does not
+// turn it (a few degrees of the 38° planned) and the grasp is lost again and again.
 TEST(MeshExploration, SideLyingFoamBrickIsLostInTheFirstCycle) {
   const nlohmann::json s = run_summary("foam_brick_side");
   EXPECT_EQ(s["status"], "terminated") << s.dump(2);
@@ -180,9 +180,19 @@ TEST(MeshExploration, SideLyingFoamBrickIsLostInTheFirstCycle) {
 
 TEST(MeshExploration, MustardBottleIsNotTurnedByPhaseOne) {
   const nlohmann::json s = run_summary("mustard_bottle", "--set duration_s=5");
-  EXPECT_LT(std::abs(s["object_rotation_deg"].get<double>()), 15.0) << s.dump(2);
-  EXPECT_GE(s["bypass_count"].get<int>(), 1);
-  EXPECT_EQ(s["cycles"].get<int>(), 0);
+  // the first phase 1 plans -38 deg and loses the grasp having turned the bottle a few degrees;
+  // no phase 1 turns it by 10 deg
+  const nlohmann::json& first = s["phases"].at(0);
+  EXPECT_EQ(first["phase"], "phase1") << s.dump(2);
+  EXPECT_NEAR(first["planned_rotation_deg"].get<double>(), -38.0, 0.5);
+  EXPECT_EQ(first["end_event"], "grasp_lost");
+  for (const nlohmann::json& p : s["phases"]) {
+    if (p["phase"] == "phase1") {
+      EXPECT_LT(std::abs(p["object_rotation_deg"].get<double>()), 10.0) << p.dump();
+    }
+  }
+  EXPECT_GE(s["grasp_lost_events"].get<int>(), 1);
+  EXPECT_LT(std::abs(s["object_rotation_deg"].get<double>()), 15.0);
 }
 
 }  // namespace
