@@ -108,23 +108,36 @@ inline haptex_pose2 contact_tip_pose(const haptex_finger_state& finger, haptex_v
 }
 
 // The model's surface where the ray from its centre at angle_O (object frame) leaves it: the
-// point and the outward unit normal, in W. A circle of radius_m, or a box of box_half_extents_m
-// (the face the ray leaves through gives the normal).
+// point and the outward unit normal, in W. A circle of radius_m, a box of box_half_extents_m
+// (the face the ray leaves through gives the normal), or an ellipse of those semi-axes.
 struct ModelSurfacePoint {
   haptex_vec2 p_W{};
   haptex_vec2 n_W{};
 };
-inline bool is_box(const haptex_object_estimate& o) { return o.box_half_extents_m.x > 0 && o.box_half_extents_m.y > 0; }
+inline bool has_extents(const haptex_object_estimate& o) {
+  return o.box_half_extents_m.x > 0 && o.box_half_extents_m.y > 0;
+}
+inline bool is_box(const haptex_object_estimate& o) { return has_extents(o) && o.model_shape != HAPTEX_MODEL_ELLIPSE; }
+inline bool is_ellipse(const haptex_object_estimate& o) { return has_extents(o) && o.model_shape == HAPTEX_MODEL_ELLIPSE; }
 inline ModelSurfacePoint model_surface_at(const haptex_object_estimate& o, double angle_O) {
   const double th = o.X_WO.theta_rad;
   ModelSurfacePoint s;
-  if (!is_box(o)) {
+  if (!has_extents(o)) {
     s.n_W = unit_vec(angle_O + th);
     s.p_W = {o.X_WO.x_m + o.radius_m * s.n_W.x, o.X_WO.y_m + o.radius_m * s.n_W.y};
     return s;
   }
   const double hx = o.box_half_extents_m.x, hy = o.box_half_extents_m.y;
   const double dx = std::cos(angle_O), dy = std::sin(angle_O);
+  if (is_ellipse(o)) {  // t (dx, dy) on (x/a)^2 + (y/b)^2 = 1; the normal along (x/a^2, y/b^2)
+    const double t = 1.0 / std::sqrt(dx * dx / (hx * hx) + dy * dy / (hy * hy));
+    const double px = t * dx, py = t * dy;
+    const double gx = px / (hx * hx), gy = py / (hy * hy), g = std::hypot(gx, gy);
+    const double cs = std::cos(th), sn = std::sin(th);
+    s.p_W = {o.X_WO.x_m + cs * px - sn * py, o.X_WO.y_m + sn * px + cs * py};
+    s.n_W = {(cs * gx - sn * gy) / g, (sn * gx + cs * gy) / g};
+    return s;
+  }
   const double tx = std::abs(dx) > 1e-12 ? hx / std::abs(dx) : 1e300;
   const double ty = std::abs(dy) > 1e-12 ? hy / std::abs(dy) : 1e300;
   const double t = std::min(tx, ty);
@@ -205,7 +218,7 @@ inline void plan_moving(const haptex_planner_input& in, double speed_m_s,
     const double s = static_cast<double>(i) / steps;
     const double a = a0 + s * (a1 - a0);
     bool ok;
-    if (is_box(in.object)) {  // on the box's faces, round its corners
+    if (has_extents(in.object)) {  // on the box's faces, round its corners; round the ellipse
       const ModelSurfacePoint sp = model_surface_at(in.object, a);
       const haptex_pose2 T = surface_tip_pose(finger, sp, theta_at(s, a + th0));
       const IkSolution ik = solve_tip_pose(finger, T);

@@ -26,7 +26,7 @@
 extern "C" {
 #endif
 
-#define HAPTEX_PLUGIN_ABI_VERSION 6u
+#define HAPTEX_PLUGIN_ABI_VERSION 7u
 #define HAPTEX_PLUGIN_ENTRY_SYMBOL "haptex_plugin_entry"
 
 #define HAPTEX_NUM_FINGERS 2
@@ -173,6 +173,13 @@ typedef struct haptex_rng {
 
 /* ---------------------------------------------------------------- exploration task */
 
+/* The planner's object model (exploration.object_model.shape). */
+typedef enum haptex_model_shape {
+  HAPTEX_MODEL_CIRCLE = 0,  /* radius_m */
+  HAPTEX_MODEL_BOX = 1,     /* half sizes box_half_extents_m */
+  HAPTEX_MODEL_ELLIPSE = 2  /* semi-axes box_half_extents_m */
+} haptex_model_shape;
+
 /* The planner's model of the object (for the paper: a sphere of about the right diameter, no
  * features), placed where the hand's own sensing puts it: the centre from the measured contacts
  * and the model radius, the orientation integrated from the contact motion (pure rolling). It is
@@ -183,13 +190,15 @@ typedef struct haptex_object_estimate {
   double radius_m;       /* the model's radius */
   double mass_kg;        /* the model's mass (for gravity compensation); 0 if unknown */
   int32_t valid;         /* 1 when at least one contact placed the centre this tick */
-  /* 1 when X_WO.theta_rad and V_WO.omega_rad_s are measured from the contacts (a box model,
-   * whose faces show its orientation); 0 for a circle, whose orientation is only integrated from
-   * the holding fingers' motion. */
+  /* 1 when X_WO.theta_rad and V_WO.omega_rad_s are measured from the contacts (a box or an
+   * ellipse model, whose faces or curvature show its orientation); 0 for a circle, whose
+   * orientation is only integrated from the holding fingers' motion. */
   int32_t orientation_measured;
-  /* A box model's half size along its own x and y axes (X_WO.theta_rad is its orientation); 0, 0
-   * for a circle of radius_m. */
+  /* A box model's half size along its own x and y axes, an ellipse model's semi-axes along them
+   * (X_WO.theta_rad is its orientation); 0, 0 for a circle of radius_m. */
   haptex_vec2 box_half_extents_m;
+  int32_t model_shape; /* haptex_model_shape: which of the three box_half_extents_m describes */
+  int32_t reserved;
 } haptex_object_estimate;
 
 typedef enum haptex_task_phase {

@@ -318,11 +318,6 @@ void Checker::object(const std::string& path, const ObjectConfig& o) {
 }
 
 void Checker::exploration(const std::string& path, const ExplorationConfig& e) {
-  const std::string shape = path + ".object_model.shape";
-  if (!skip(shape) && e.object_model.shape != ObjectShape::sphere &&
-      e.object_model.shape != ObjectShape::disc && e.object_model.shape != ObjectShape::box)
-    report(shape, "'" + shown(shape, std::string(enum_name(e.object_model.shape))) +
-                      "' is not a planner model; allowed: sphere, disc, box");
   range(path + ".object_model.radius_m", e.object_model.radius_m, open_closed(0.0, 0.2), "m");
   range(path + ".object_model.size_m[0]", e.object_model.size_m.x, open_closed(0.0, 0.4), "m");
   range(path + ".object_model.size_m[1]", e.object_model.size_m.y, open_closed(0.0, 0.4), "m");

@@ -59,14 +59,16 @@ enum class ExplorationDirection { clockwise, counter_clockwise };
 
 // The object model the planner plans with (the paper's: a sphere of about the ball's diameter and
 // no features). Separate from `object:`, which is what the physics simulates.
+enum class PlannerModelShape { sphere, disc, box, ellipse };
 struct PlannerObjectModel {
-  // sphere or disc (a circle in the hand plane), or box (a rectangle of size_m, its sides along
-  // the object frame's axes at the start: orientation 0). A box's pose, orientation included, is
-  // tracked from the contacts on its faces (runner/box_tracker.h); phase 1 pivots it about the
-  // palm corner on the side it turns to.
-  ObjectShape shape = ObjectShape::sphere;
+  // sphere or disc (a circle in the hand plane), box (a rectangle of size_m, its sides along the
+  // object frame's axes at the start: orientation 0), or ellipse (of axes size_m along them). A
+  // box's or an ellipse's pose, orientation included, is tracked from the contacts
+  // (runner/box_tracker.h); phase 1 on the palm pivots a box about the palm corner on the side it
+  // turns to, and rolls an ellipse on its lowest point.
+  PlannerModelShape shape = PlannerModelShape::sphere;
   double radius_m = 0.023;                  // circle radius; (0, 0.2]; a box uses half its smaller side
-  Vec2 size_m{0.04, 0.04};                  // box: full size in x and y; (0, 0.4] each
+  Vec2 size_m{0.04, 0.04};                  // box, ellipse: full size in x and y; (0, 0.4] each
   double mass_kg = 0.0;                     // for gravity compensation; 0: unknown; [0, 10]
 };
 

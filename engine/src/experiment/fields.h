@@ -51,6 +51,16 @@ struct EnumNames<ObjectShape> {
 };
 
 template <>
+struct EnumNames<PlannerModelShape> {
+  static constexpr std::string_view noun = "planner model";
+  static constexpr std::pair<std::string_view, PlannerModelShape> values[] = {
+      {"sphere", PlannerModelShape::sphere},
+      {"disc", PlannerModelShape::disc},
+      {"box", PlannerModelShape::box},
+      {"ellipse", PlannerModelShape::ellipse}};
+};
+
+template <>
 struct EnumNames<MeshUnits> {
   static constexpr std::string_view noun = "mesh unit";
   static constexpr std::pair<std::string_view, MeshUnits> values[] = {

@@ -14,11 +14,26 @@ void BoxTracker::reset(Vec2 centre_W_m, double theta_W_rad) {
   rms_m_ = 0.0;
 }
 
-double BoxTracker::signed_distance_m(Vec2 p_W, Vec2 c_W, double theta_rad, Vec2 h, Vec2* gradient_W) {
+double BoxTracker::signed_distance_m(Vec2 p_W, Vec2 c_W, double theta_rad, Vec2 h, Vec2* gradient_W,
+                                     TrackedShape shape) {
   const double cs = std::cos(theta_rad), sn = std::sin(theta_rad);
   const double dx = p_W.x - c_W.x, dy = p_W.y - c_W.y;
   // the point in the rectangle's frame
   const double qx = cs * dx + sn * dy, qy = -sn * dx + cs * dy;
+  if (shape == TrackedShape::ellipse) {
+    // G = sqrt(F) with F = (qx/a)^2 + (qy/b)^2: grad G = (qx/a^2, qy/b^2) / G
+    const double a2 = h.x * h.x, b2 = h.y * h.y;
+    const double G = std::sqrt(qx * qx / a2 + qy * qy / b2);
+    const double gqx = qx / a2, gqy = qy / b2;  // G * grad G
+    const double norm = std::hypot(gqx, gqy);
+    if (G < 1e-9 || norm <= 0.0) {  // at the centre: the nearest boundary is the minor axis' end
+      if (gradient_W) *gradient_W = h.x <= h.y ? Vec2{cs, sn} : Vec2{-sn, cs};
+      return -std::min(h.x, h.y);
+    }
+    const double d = (G - 1.0) * G / norm;
+    if (gradient_W) *gradient_W = {(cs * gqx - sn * gqy) / norm, (sn * gqx + cs * gqy) / norm};
+    return d;
+  }
   const double ex = std::abs(qx) - h.x, ey = std::abs(qy) - h.y;
   double d, gx, gy;  // distance and gradient in the rectangle's frame
   if (ex > 0.0 || ey > 0.0) {  // outside: distance to the nearest boundary point
@@ -39,8 +54,16 @@ double BoxTracker::signed_distance_m(Vec2 p_W, Vec2 c_W, double theta_rad, Vec2 
   return d;
 }
 
-Vec2 BoxTracker::lowest_corner_W(Vec2 c_W, double theta_rad, Vec2 h, double side) {
+Vec2 BoxTracker::lowest_corner_W(Vec2 c_W, double theta_rad, Vec2 h, double side, TrackedShape shape) {
   const double cs = std::cos(theta_rad), sn = std::sin(theta_rad);
+  if (shape == TrackedShape::ellipse) {
+    // the boundary point whose outward normal is -y: q = (a^2 m_x, b^2 m_y) / support, m = -y in
+    // the ellipse's frame
+    const double mx = -sn, my = -cs;
+    const double s = std::hypot(h.x * mx, h.y * my);
+    const double qx = h.x * h.x * mx / s, qy = h.y * h.y * my / s;
+    return {c_W.x + cs * qx - sn * qy, c_W.y + sn * qx + cs * qy};
+  }
   std::array<Vec2, 4> v;
   double lowest = std::numeric_limits<double>::infinity();
   for (int k = 0; k < 4; ++k) {
@@ -60,7 +83,8 @@ Vec2 BoxTracker::lowest_corner_W(Vec2 c_W, double theta_rad, Vec2 h, double side
   return best;
 }
 
-double BoxTracker::support_height_m(double theta_rad, Vec2 h) {
+double BoxTracker::support_height_m(double theta_rad, Vec2 h, TrackedShape shape) {
+  if (shape == TrackedShape::ellipse) return std::hypot(h.x * std::sin(theta_rad), h.y * std::cos(theta_rad));
   return h.x * std::abs(std::sin(theta_rad)) + h.y * std::abs(std::cos(theta_rad));
 }
 
@@ -68,18 +92,76 @@ double BoxTracker::tilt_from_face_rad(double theta_rad) {
   return std::remainder(theta_rad, 0.5 * 3.14159265358979323846);
 }
 
-double BoxTracker::support_m(Vec2 n, double theta_rad, Vec2 h, double* d_dtheta) {
+double BoxTracker::support_m(Vec2 n, double theta_rad, Vec2 h, double* d_dtheta, TrackedShape shape) {
   const double cs = std::cos(theta_rad), sn = std::sin(theta_rad);
   const double nu = n.x * cs + n.y * sn;   // along the rectangle's x axis u
   const double nv = -n.x * sn + n.y * cs;  // along its y axis v
+  if (shape == TrackedShape::ellipse) {
+    const double s = std::hypot(h.x * nu, h.y * nv);
+    if (d_dtheta) *d_dtheta = s > 0.0 ? (h.x * h.x - h.y * h.y) * nu * nv / s : 0.0;
+    return s;
+  }
   // du/dtheta = v, dv/dtheta = -u
   if (d_dtheta) *d_dtheta = h.x * std::copysign(1.0, nu) * nv - h.y * std::copysign(1.0, nv) * nu;
   return h.x * std::abs(nu) + h.y * std::abs(nv);
 }
 
+Vec2 BoxTracker::ellipse_point_with_normal_W(Vec2 n_W, Vec2 c_W, double theta_rad, Vec2 h) {
+  const double cs = std::cos(theta_rad), sn = std::sin(theta_rad);
+  const double mx = cs * n_W.x + sn * n_W.y, my = -sn * n_W.x + cs * n_W.y;  // n in the ellipse's frame
+  const double s = std::hypot(h.x * mx, h.y * my);
+  const double qx = h.x * h.x * mx / s, qy = h.y * h.y * my / s;
+  return {c_W.x + cs * qx - sn * qy, c_W.y + sn * qx + cs * qy};
+}
+
+bool BoxTracker::update_ellipse(const Vec2* points_W_m, const Vec2* normals_out_W, int n) {
+  const Vec2 c0 = centre_;
+  const double theta0 = theta_;
+  const Vec2 h = config_.half_extents_m;
+  constexpr double kDtheta_rad = 1e-6;  // central difference of the point's turn
+  double sum_sq = 0.0;
+  for (int it = 0; it < config_.iterations; ++it) {
+    Eigen::Matrix3d JtJ = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d Jtr = Eigen::Vector3d::Zero();
+    sum_sq = 0.0;
+    for (int i = 0; i < n; ++i) {
+      // the contact is the ellipse's point whose outward normal is the contact's: both
+      // components of the difference (along the normal: the distance; along the tangent: where
+      // on the ellipse, which the turn moves to first order)
+      const Vec2 q = ellipse_point_with_normal_W(normals_out_W[i], centre_, theta_, h);
+      const Vec2 qp = ellipse_point_with_normal_W(normals_out_W[i], centre_, theta_ + kDtheta_rad, h);
+      const Vec2 qm = ellipse_point_with_normal_W(normals_out_W[i], centre_, theta_ - kDtheta_rad, h);
+      const Eigen::Vector2d r(points_W_m[i].x - q.x, points_W_m[i].y - q.y);
+      Eigen::Matrix<double, 2, 3> J;
+      J << -1.0, 0.0, -(qp.x - qm.x) / (2.0 * kDtheta_rad), 0.0, -1.0, -(qp.y - qm.y) / (2.0 * kDtheta_rad);
+      const double d = r.norm();
+      const double w = d <= config_.huber_m ? 1.0 : config_.huber_m / d;
+      JtJ += w * J.transpose() * J;
+      Jtr += w * J.transpose() * r;
+      sum_sq += d * d;
+    }
+    const double wp = config_.prior_position_weight, wa = config_.prior_angle_weight_m;
+    JtJ(0, 0) += wp * wp;
+    JtJ(1, 1) += wp * wp;
+    JtJ(2, 2) += wa * wa;
+    Jtr(0) += wp * wp * (centre_.x - c0.x);
+    Jtr(1) += wp * wp * (centre_.y - c0.y);
+    Jtr(2) += wa * wa * (theta_ - theta0);
+    const Eigen::Vector3d step = -JtJ.ldlt().solve(Jtr);
+    if (!step.allFinite()) break;
+    centre_.x += step(0);
+    centre_.y += step(1);
+    theta_ += step(2);
+    if (step.head<2>().norm() < 1e-9 && std::abs(step(2)) < 1e-9) break;
+  }
+  rms_m_ = std::sqrt(sum_sq / n);
+  return true;
+}
+
 bool BoxTracker::update(const Vec2* points_W_m, const Vec2* normals_out_W, int n) {
   n = std::min(n, kMaxPoints);
   if (n <= 0) return false;
+  if (config_.shape == TrackedShape::ellipse) return update_ellipse(points_W_m, normals_out_W, n);
   const Vec2 c0 = centre_;
   const double theta0 = theta_;
   const Vec2 h = config_.half_extents_m;
@@ -91,7 +173,7 @@ bool BoxTracker::update(const Vec2* points_W_m, const Vec2* normals_out_W, int n
     for (int i = 0; i < n; ++i) {
       const Vec2 p = points_W_m[i];
       Vec2 g{};
-      const double d = signed_distance_m(p, centre_, theta_, h, &g);
+      const double d = signed_distance_m(p, centre_, theta_, h, &g, config_.shape);
       sum_sq += d * d;
       // d depends on the pose through q = R(-theta) (p - c): dd/dc = -g_W; dd/dtheta = g_W . (z x (p - c))
       // with the sign of a rotation of the rectangle: turning it by +dtheta moves the point by
@@ -104,7 +186,7 @@ bool BoxTracker::update(const Vec2* points_W_m, const Vec2* normals_out_W, int n
       // the contact's tangent line supports the rectangle: n . (p - c) = support(n)
       const Vec2 nrm = normals_out_W[i];
       double ds_dtheta = 0.0;
-      const double s = (nrm.x * rx + nrm.y * ry) - support_m(nrm, theta_, h, &ds_dtheta);
+      const double s = (nrm.x * rx + nrm.y * ry) - support_m(nrm, theta_, h, &ds_dtheta, config_.shape);
       const Eigen::Vector3d Js(-nrm.x, -nrm.y, -ds_dtheta);
       const double ws = std::abs(s) <= config_.huber_m ? 1.0 : config_.huber_m / std::abs(s);
       JtJ += ws * Js * Js.transpose();

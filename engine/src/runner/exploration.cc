@@ -278,6 +278,8 @@ class Coverage {
 
 // A box model counts as standing on a corner (not lying on a face) beyond this tilt.
 constexpr double kBoxTilted_rad = 1.0 * kPi / 180.0;
+// An ellipse model counts as leaning (its palm support not below its centre) beyond this offset.
+constexpr double kEllipseTilted_m = 1e-3;
 
 PhaseMachineConfig phase_config(const ExplorationConfig& e) {
   PhaseMachineConfig c;
@@ -300,10 +302,15 @@ class Explorer {
       : e_(config.exploration),
         view_(view),
         palm_enabled_(config.scene.hand.palm.enabled),
-        box_(config.exploration.object_model.shape == ObjectShape::box),
+        box_(config.exploration.object_model.shape == PlannerModelShape::box),
+        ellipse_(config.exploration.object_model.shape == PlannerModelShape::ellipse),
+        shaped_(box_ || ellipse_),
+        shape_(ellipse_ ? TrackedShape::ellipse : TrackedShape::rectangle),
         half_{0.5 * config.exploration.object_model.size_m.x, 0.5 * config.exploration.object_model.size_m.y},
-        tracker_(BoxTrackerConfig{half_}) {
-    R_ = box_ ? std::min(half_.x, half_.y) : e_.object_model.radius_m;
+        tracker_(BoxTrackerConfig{half_, shape_}) {
+    // the circle the centre is first placed with (c = p - R n) and the contact travel is timed on:
+    // a box's inscribed one, an ellipse's of equal area
+    R_ = box_ ? std::min(half_.x, half_.y) : ellipse_ ? std::sqrt(half_.x * half_.y) : e_.object_model.radius_m;
     mass_ = e_.object_model.mass_kg > 0 ? e_.object_model.mass_kg : view.object_mass_kg;
     rotation_sign_ = e_.direction == ExplorationDirection::clockwise ? -1.0 : 1.0;
   }
@@ -373,14 +380,17 @@ class Explorer {
     const double omega = n_omega ? omega_sum / n_omega : 0.0;
     omega_est_ = 0.8 * omega_est_ + 0.2 * omega;
     theta_est_ += omega_est_ * h;
-    if (box_) track_box(h);
+    if (shaped_) track_box(h);
   }
 
-  // A box model: its pose, orientation included, from every point where the hand touches the
-  // object this tick (box_tracker.h), in place of the circle's estimate above. The first touch
-  // starts it at the circle estimate's centre and orientation 0 (the model's sides along W).
+  // A box or ellipse model: its pose, orientation included, from every point where the hand
+  // touches the object this tick (box_tracker.h), in place of the circle's estimate above. The
+  // first touch starts it at the circle estimate's centre and orientation 0 (the model's axes
+  // along W).
   void track_box(double h) {
     std::array<Vec2, BoxTracker::kMaxPoints> points, normals;
+    std::array<haptex_body_ref, BoxTracker::kMaxPoints> body_of{};
+    std::array<double, BoxTracker::kMaxPoints> weight{};
     int n = 0;
     for (int i = 0; i < view_.num_contacts && n < BoxTracker::kMaxPoints; ++i) {
       const haptex_contact& c = view_.contacts[i];
@@ -390,8 +400,41 @@ class Explorer {
       const haptex_body_ref& other = object_is_a ? c.body_b : c.body_a;
       if (other.kind != HAPTEX_BODY_FINGER_LINK && other.kind != HAPTEX_BODY_PALM) continue;
       // n_W points from b into a: into the object when it is a
-      normals[static_cast<size_t>(n)] = scale(to_vec(c.n_W), object_is_a ? -1.0 : 1.0);
-      points[static_cast<size_t>(n++)] = to_vec(object_is_a ? c.p_W_on_a : c.p_W_on_b);
+      const Vec2 nrm = scale(to_vec(c.n_W), object_is_a ? -1.0 : 1.0);
+      const Vec2 p = to_vec(object_is_a ? c.p_W_on_a : c.p_W_on_b);
+      if (ellipse_) {
+        // one point per touching body, force-weighted: on a curved surface a soft pad's (or the
+        // palm's) few contact points lie anywhere on a patch several mm wide, and where on the
+        // ellipse the contact is is what shows its turn
+        int k = 0;
+        while (k < n && !(body_of[static_cast<size_t>(k)].kind == other.kind &&
+                          body_of[static_cast<size_t>(k)].finger == other.finger &&
+                          body_of[static_cast<size_t>(k)].link == other.link))
+          ++k;
+        const double w = std::max(c.normal_force_N, 1e-6);
+        if (k == n) {
+          body_of[static_cast<size_t>(n)] = other;
+          weight[static_cast<size_t>(n)] = 0.0;
+          points[static_cast<size_t>(n)] = Vec2{};
+          normals[static_cast<size_t>(n)] = Vec2{};
+          ++n;
+        }
+        const size_t s = static_cast<size_t>(k);
+        points[s] = add(points[s], scale(p, w));
+        normals[s] = add(normals[s], scale(nrm, w));
+        weight[s] += w;
+        continue;
+      }
+      normals[static_cast<size_t>(n)] = nrm;
+      points[static_cast<size_t>(n++)] = p;
+    }
+    if (ellipse_) {
+      for (int k = 0; k < n; ++k) {
+        const size_t s = static_cast<size_t>(k);
+        points[s] = scale(points[s], 1.0 / weight[s]);
+        const double len = std::hypot(normals[s].x, normals[s].y);
+        normals[s] = len > 0.0 ? scale(normals[s], 1.0 / len) : Vec2{0.0, 1.0};
+      }
     }
     if (!tracker_started_) {
       if (n == 0 || !has_centre_) return;
@@ -416,7 +459,14 @@ class Explorer {
 
   // A box model's lowest corner now, of two level ones the one on the side it turns to (clockwise:
   // +x); phase 1 pivots it there.
-  Vec2 pivot_corner_W() const { return BoxTracker::lowest_corner_W(c_, theta_est_, half_, -rotation_sign_); }
+  // An ellipse's lowest point (it rolls on the palm: the point moves as it turns).
+  Vec2 pivot_corner_W() const { return BoxTracker::lowest_corner_W(c_, theta_est_, half_, -rotation_sign_, shape_); }
+  // Whether the model leans on its palm support (a box on a corner, an ellipse not on an axis):
+  // the palm's support then is not below the centre.
+  bool tilted_on_palm() const {
+    if (ellipse_) return std::abs(pivot_corner_W().x - c_.x) > kEllipseTilted_m;
+    return std::abs(BoxTracker::tilt_from_face_rad(theta_est_)) > kBoxTilted_rad;
+  }
 
   haptex_object_estimate estimate() const {
     haptex_object_estimate o{};
@@ -425,8 +475,9 @@ class Explorer {
     o.radius_m = R_;
     o.mass_kg = mass_;
     o.valid = estimate_valid_ ? 1 : 0;
-    o.orientation_measured = box_ && tracker_started_ ? 1 : 0;
-    o.box_half_extents_m = box_ ? to_c(half_) : haptex_vec2{0.0, 0.0};
+    o.orientation_measured = shaped_ && tracker_started_ ? 1 : 0;
+    o.box_half_extents_m = shaped_ ? to_c(half_) : haptex_vec2{0.0, 0.0};
+    o.model_shape = box_ ? HAPTEX_MODEL_BOX : ellipse_ ? HAPTEX_MODEL_ELLIPSE : HAPTEX_MODEL_CIRCLE;
     return o;
   }
 
@@ -492,10 +543,10 @@ class Explorer {
     }
     const std::span<const GraspContact> grasp(cs, static_cast<size_t>(n));
     const double with_push = margin_of(grasp, push, at, &margin_warm_[static_cast<size_t>(phase)]);
-    // A box's holder and palm must hold it by themselves: the moving finger's push can have a
-    // moment about the corner the box stands on that keeps it up, but the finger moves on (a
-    // circle's push, along a normal through its centre, holds nothing up).
-    if (box_) return std::min(with_push, margin_of(grasp, Vec2{}, c_));
+    // A box's (an ellipse's) holder and palm must hold it by themselves: the moving finger's push
+    // can have a moment about the corner (point) it stands on that keeps it up, but the finger
+    // moves on (a circle's push, along a normal through its centre, holds nothing up).
+    if (shaped_) return std::min(with_push, margin_of(grasp, Vec2{}, c_));
     return with_push;
   }
 
@@ -588,8 +639,11 @@ class Explorer {
   const ExplorationConfig& e_;
   const haptex_world_view& view_;
   bool palm_enabled_;
-  bool box_ = false;   // the planner's model is a box: its pose comes from track_box()
-  Vec2 half_{};        // the box's half size
+  bool box_ = false;      // the planner's model is a box: its pose comes from track_box()
+  bool ellipse_ = false;  // an ellipse: likewise
+  bool shaped_ = false;   // either
+  TrackedShape shape_ = TrackedShape::rectangle;
+  Vec2 half_{};           // the box's half size, the ellipse's semi-axes
   BoxTracker tracker_;
   bool tracker_started_ = false;
   Vec2 box_c_{}, v_box_{};
@@ -997,11 +1051,11 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
       // (the centre stays the runner's, whose radius is the initial model's: feeding the
       // estimate into it as well measured worse on the square)
       const PlannerModel learned = object_model.model_for_planner();
-      if (ex.plan_with_estimate && learned.from_data && !x.box_) pin.object.radius_m = learned.radius_m;
+      if (ex.plan_with_estimate && learned.from_data && !x.shaped_) pin.object.radius_m = learned.radius_m;
       // a box turned on the palm pivots about its lowest corner on the side it turns to
       pivot_W = x.pivot_corner_W();
       pivot_centre_W = x.c_;
-      if (x.box_ && x.tracker_started_ && out.phase == ExplorationPhase::phase1 && out.roles.palm_contact) {
+      if (x.shaped_ && x.tracker_started_ && out.phase == ExplorationPhase::phase1 && out.roles.palm_contact) {
         pin.p_W_palm_pivot = to_c(pivot_W);
         pin.palm_pivot_valid = 1;
       }
@@ -1032,7 +1086,7 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
       phase_start_theta_est = x.theta_est_;
       phase_start_centre = x.c_;
       // with the palm holding, the object is meant to rest on it (phase 1 may have lifted it)
-      const double resting_height_m = x.box_ ? BoxTracker::support_height_m(x.theta_est_, x.half_) : x.R_;
+      const double resting_height_m = x.shaped_ ? BoxTracker::support_height_m(x.theta_est_, x.half_, x.shape_) : x.R_;
       if (out.roles.palm_holds) phase_start_centre.y = std::min(phase_start_centre.y, view.palm_top_y_m + resting_height_m);
       if (out.roles.moving_finger >= 0) {
         move_start_angle_O = pin.start_contact_angle_O_rad;
@@ -1077,11 +1131,12 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
     fill_task_contacts(task, x.in_contact_, x.p_WC_, x.n_out_);
     task.palm_pivot_valid = 0;
     task.palm_pivot_tilted = 0;
-    if (x.box_ && x.tracker_started_ && (out.roles.palm_holds || out.roles.palm_contact)) {
-      const Vec2 corner = out.phase == ExplorationPhase::phase1 ? pivot_W : x.pivot_corner_W();
+    if (x.shaped_ && x.tracker_started_ && (out.roles.palm_holds || out.roles.palm_contact)) {
+      // a box pivots on one corner for the whole phase 1; an ellipse rolls, on its lowest point now
+      const Vec2 corner = out.phase == ExplorationPhase::phase1 && x.box_ ? pivot_W : x.pivot_corner_W();
       task.p_W_palm_pivot = to_c(corner);
       task.palm_pivot_valid = 1;
-      task.palm_pivot_tilted = std::abs(BoxTracker::tilt_from_face_rad(x.theta_est_)) > kBoxTilted_rad ? 1 : 0;
+      task.palm_pivot_tilted = x.tilted_on_palm() ? 1 : 0;
     }
     task.internal_force_N = ex.internal_force_N;
     task.hold_force_N = ex.hold_force_N;
@@ -1098,9 +1153,11 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
         const Vec2 r = sub(pivot_centre_W, pivot_W);
         task.X_WO_target.x_m = pivot_W.x + cs * r.x - sn * r.y;
         task.X_WO_target.y_m = pivot_W.y + sn * r.x + cs * r.y;
-      } else if (x.box_) {  // turned in the air about its centre: lifted as its lowest corner drops
-        task.X_WO_target.y_m += BoxTracker::support_height_m(task.X_WO_target.theta_rad, x.half_) -
-                                BoxTracker::support_height_m(phase_start_theta_est, x.half_);
+      } else if (x.ellipse_ && task.palm_contact) {  // rolled on the palm: its centre rises and falls
+        task.X_WO_target.y_m = view.palm_top_y_m + BoxTracker::support_height_m(task.X_WO_target.theta_rad, x.half_, x.shape_);
+      } else if (x.shaped_) {  // turned in the air about its centre: lifted as its lowest point drops
+        task.X_WO_target.y_m += BoxTracker::support_height_m(task.X_WO_target.theta_rad, x.half_, x.shape_) -
+                                BoxTracker::support_height_m(phase_start_theta_est, x.half_, x.shape_);
       }
       task.V_WO_target = {0.0, 0.0, moving && t_move > 0 ? sign * rate : 0.0};
     } else {
@@ -1112,7 +1169,7 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
       task.contact_angle_O_rad = angle_O;
       task.p_WC_target = to_c(add(phase_start_centre, scale(n, x.R_)));
       task.n_C_W_target = to_c(n);
-      if (x.box_) {  // on the box's face the ray at angle_O leaves it through (as the planner has it)
+      if (x.shaped_) {  // on the model's surface where the ray at angle_O leaves it (as the planner has it)
         haptex_object_estimate planned = x.estimate();
         planned.X_WO = {phase_start_centre.x, phase_start_centre.y, phase_start_theta_est};
         const haptex::exploration::ModelSurfacePoint sp = haptex::exploration::model_surface_at(planned, angle_O);

@@ -541,7 +541,7 @@ TEST(ExplorationSection, IsReadAndRoundTrips) {
   EXPECT_EQ(e.planner.name, "haptex.planner.pure_rolling");
   EXPECT_EQ(e.planner.params.at("contact_speed_m_s").value, "0.02");
   EXPECT_EQ(e.planner.key_path, "exploration.planner");
-  EXPECT_EQ(e.object_model.shape, ObjectShape::disc);
+  EXPECT_EQ(e.object_model.shape, PlannerModelShape::disc);
   EXPECT_EQ(e.object_model.radius_m, 0.02);
   EXPECT_EQ(e.object_model.mass_kg, 0.01);
   EXPECT_EQ(e.startup_duration_s, 0.1);
@@ -581,7 +581,7 @@ TEST(ExplorationSection, UnknownKeysAndRangesAreLocated) {
   EXPECT_THAT(problems("seed: 1\nexploration:\n  stop_margin_deg: 12\n"),
               ElementsAre(HasSubstr("exploration.start_margin_deg: 10 (default) is out of range; allowed (12, 90] deg")));
   EXPECT_THAT(problems("seed: 1\nexploration: {object_model: {shape: bar}, normal_force_N: 0}\n"),
-              ElementsAre(HasSubstr("exploration.object_model.shape: 'bar' is not a planner model; allowed: sphere, disc, box"),
+              ElementsAre(HasSubstr("exploration.object_model.shape: 'bar' is not a planner model; allowed: sphere, disc, box, ellipse"),
                           HasSubstr("exploration.normal_force_N: 0 is out of range; allowed (0, 5] N")));
   // a box model needs a positive size (its pose is tracked from the contacts on its faces)
   EXPECT_THAT(problems("seed: 1\nexploration: {object_model: {shape: box, size_m: [0, 0.04]}}\n"),

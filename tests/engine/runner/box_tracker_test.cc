@@ -179,5 +179,92 @@ TEST(BoxTracker, AnOutlierDoesNotDragThePose) {
   EXPECT_FALSE(t.update(&none, &none, 0));
 }
 
+// ---- ellipse model -------------------------------------------------------------------------------
+
+const Vec2 kAxes{0.044, 0.025};  // the mustard bottle's section, about
+
+// The point of the ellipse at parameter t (x = a cos t, y = b sin t in its frame) and its outward
+// normal (b cos t, a sin t) / |.|, in W.
+Touch on_ellipse(Vec2 c, double theta, double t) {
+  const Vec2 q{kAxes.x * std::cos(t), kAxes.y * std::sin(t)};
+  const double nx = kAxes.y * std::cos(t), ny = kAxes.x * std::sin(t), len = std::hypot(nx, ny);
+  return on_box(c, theta, q, {nx / len, ny / len});
+}
+
+// Support, lowest point and the point with a given normal, against the parametric ellipse.
+TEST(EllipseModel, SupportLowestPointAndThePointWithANormal) {
+  const auto E = TrackedShape::ellipse;
+  EXPECT_NEAR(BoxTracker::support_height_m(0.0, kAxes, E), kAxes.y, 1e-15);
+  EXPECT_NEAR(BoxTracker::support_height_m(kPi / 2, kAxes, E), kAxes.x, 1e-15);
+  const Vec2 c{0.002, 0.03};
+  for (double th : {-0.4, -0.1, 0.0, 0.25, 1.2}) {
+    for (double t = 0.0; t < 2 * kPi; t += 0.37) {
+      const Touch k = on_ellipse(c, th, t);
+      const Vec2 q = BoxTracker::ellipse_point_with_normal_W(k.n, c, th, kAxes);
+      EXPECT_NEAR(q.x, k.p.x, 1e-12) << th << " " << t;
+      EXPECT_NEAR(q.y, k.p.y, 1e-12) << th << " " << t;
+      // the support along the normal reaches that point, and the point is on the boundary
+      double ds = 0.0;
+      EXPECT_NEAR(BoxTracker::support_m(k.n, th, kAxes, &ds, E), (k.p.x - c.x) * k.n.x + (k.p.y - c.y) * k.n.y, 1e-12);
+      const double e = 1e-7;
+      const double ds_num = (BoxTracker::support_m(k.n, th + e, kAxes, nullptr, E) -
+                             BoxTracker::support_m(k.n, th - e, kAxes, nullptr, E)) / (2 * e);
+      EXPECT_NEAR(ds, ds_num, 1e-7);
+      EXPECT_NEAR(BoxTracker::signed_distance_m(k.p, c, th, kAxes, nullptr, E), 0.0, 1e-12);
+    }
+    // the lowest point is the one whose normal is -y, and it lies support_height below the centre
+    const Vec2 low = BoxTracker::lowest_corner_W(c, th, kAxes, 1.0, E);
+    const Vec2 q = BoxTracker::ellipse_point_with_normal_W({0.0, -1.0}, c, th, kAxes);
+    EXPECT_NEAR(low.x, q.x, 1e-12);
+    EXPECT_NEAR(c.y - low.y, BoxTracker::support_height_m(th, kAxes, E), 1e-12);
+  }
+  // a circle's first-order distance is exact
+  EXPECT_NEAR(BoxTracker::signed_distance_m({0.03, 0.0}, {0.0, 0.0}, 0.3, {0.02, 0.02}, nullptr, E), 0.01, 1e-15);
+}
+
+// A pinch at the ends of the long axis and the palm under it, as on the palm in phase 1: the
+// supports there change with the turn only to second order, where on the ellipse the contacts
+// lie to first order. From 3 mm and 8 deg off the tracker converges to the true pose.
+TEST(EllipseModel, APinchOnThePalmGivesThePose) {
+  const Vec2 c{0.004, 0.0262};
+  const double th = -0.21;
+  // the ends of the long axis, a little off them (where the pads touch as it turns), and the palm
+  // under the lowest point
+  const Vec2 low = BoxTracker::lowest_corner_W(c, th, kAxes, 1.0, TrackedShape::ellipse);
+  const std::vector<Touch> touches = {on_ellipse(c, th, kPi + 0.15), on_ellipse(c, th, -0.1), {low, {0.0, -1.0}}};
+  BoxTracker t(BoxTrackerConfig{kAxes, TrackedShape::ellipse});
+  t.reset({c.x + 0.003, c.y - 0.002}, th + 8 * kPi / 180);
+  track(t, touches, 20);
+  EXPECT_NEAR(t.centre_W_m().x, c.x, 1e-9);
+  EXPECT_NEAR(t.centre_W_m().y, c.y, 1e-9);
+  EXPECT_NEAR(t.theta_W_rad(), th, 1e-9);
+  EXPECT_LT(t.rms_residual_m(), 1e-9);
+}
+
+// The planner's surface point on an ellipse model: on the boundary, with the boundary's normal,
+// at the ends of the axes exactly.
+TEST(EllipseModel, ThePlannersSurfacePointIsOnTheEllipse) {
+  haptex_object_estimate o{};
+  o.X_WO = {0.001, 0.03, 0.4};
+  o.box_half_extents_m = {kAxes.x, kAxes.y};
+  o.model_shape = HAPTEX_MODEL_ELLIPSE;
+  ASSERT_TRUE(haptex::exploration::is_ellipse(o));
+  ASSERT_FALSE(haptex::exploration::is_box(o));
+  const Vec2 c{o.X_WO.x_m, o.X_WO.y_m};
+  for (double a = -3.0; a < 3.2; a += 0.3) {
+    const haptex::exploration::ModelSurfacePoint s = haptex::exploration::model_surface_at(o, a);
+    const Vec2 p{s.p_W.x, s.p_W.y};
+    EXPECT_NEAR(BoxTracker::signed_distance_m(p, c, o.X_WO.theta_rad, kAxes, nullptr, TrackedShape::ellipse), 0.0, 1e-12);
+    // on the ray at angle a from the centre, in the model's frame
+    EXPECT_NEAR(std::remainder(std::atan2(p.y - c.y, p.x - c.x) - o.X_WO.theta_rad - a, 2 * kPi), 0.0, 1e-12);
+    const Vec2 q = BoxTracker::ellipse_point_with_normal_W({s.n_W.x, s.n_W.y}, c, o.X_WO.theta_rad, kAxes);
+    EXPECT_NEAR(q.x, p.x, 1e-12);
+    EXPECT_NEAR(q.y, p.y, 1e-12);
+  }
+  const haptex::exploration::ModelSurfacePoint end = haptex::exploration::model_surface_at(o, 0.0);
+  EXPECT_NEAR(end.p_W.x, c.x + kAxes.x * std::cos(0.4), 1e-15);
+  EXPECT_NEAR(end.n_W.y, std::sin(0.4), 1e-15);
+}
+
 }  // namespace
 }  // namespace haptex
