@@ -43,7 +43,8 @@ nlohmann::json run_summary(const std::string& object, const std::string& extra =
 
 // Both pads start on the true section (0.5 mm preload, facing the surface), joints inside limits:
 // the shipped angles are what the placement gives (0.2 mm samples, margin ≥ 40° preferred,
-// contact normal near 10° below horizontal: a lifting grasp).
+// contact normal near 10° below horizontal: a lifting grasp; the bottle's right pad near 15° above
+// it, as its file says).
 TEST(MeshExploration, InitialJointsPutBothPadsOnTheTrueSection) {
   for (const std::string object : {"tomato_soup_can", "foam_brick_side", "mustard_bottle", "banana"}) {
     SCOPED_TRACE(object);
@@ -55,7 +56,7 @@ TEST(MeshExploration, InitialJointsPutBothPadsOnTheTrueSection) {
       const FingerConfig& fc = side == 0 ? cfg.scene.hand.left : cfg.scene.hand.right;
       const haptex_finger_state f = finger_state_at_mid_range(fc);
       TipPlacementOptions o;
-      const double e = deg_to_rad(-10.0);
+      const double e = deg_to_rad(object == "mustard_bottle" && side == 1 ? 15.0 : -10.0);
       o.preferred_normal_W = side == 0 ? Vec2{-std::cos(e), std::sin(e)} : Vec2{std::cos(e), std::sin(e)};
       o.max_normal_deviation_deg = 30.0;
       o.preload_m = 0.0005;
@@ -168,8 +169,8 @@ TEST(MeshExploration, EndOnFoamBrickPivotsOntoItsCornerAndBypassesLikeThePapersS
 
 // What the side-lying brick and the bottle achieve now (not yet the paper's behaviour; see the
 // experiment files): the 28 g brick, 20° off its face, is thrown out of the grasp within the first
-// cycle, and the 603 g oval bottle is lifted off the palm only for a moment, so phase 1 does not
-// turn it (a few degrees of the 38° planned) and the grasp is lost again and again.
+// cycle; the 603 g oval bottle is rolled on the palm by phase 1 onto a flat of its section, 14° on,
+// and no stable grasp is left to go on from there.
 TEST(MeshExploration, SideLyingFoamBrickIsLostInTheFirstCycle) {
   const nlohmann::json s = run_summary("foam_brick_side");
   EXPECT_EQ(s["status"], "terminated") << s.dump(2);
@@ -178,21 +179,20 @@ TEST(MeshExploration, SideLyingFoamBrickIsLostInTheFirstCycle) {
   EXPECT_GE(s["grasp_lost_events"].get<int>(), 1);
 }
 
-TEST(MeshExploration, MustardBottleIsNotTurnedByPhaseOne) {
+// The ellipse model's first phase 1 rolls the bottle on the palm onto the flat of its section at
+// 14° (13.6-16.6° over the shipped file's hold-force x mass ensemble), short of the 33° planned,
+// and ends at the right finger's workspace; nothing later turns it further.
+TEST(MeshExploration, MustardBottleRollsOntoItsFlatInPhaseOne) {
   const nlohmann::json s = run_summary("mustard_bottle", "--set duration_s=5");
-  // the first phase 1 plans -38 deg and loses the grasp having turned the bottle a few degrees;
-  // no phase 1 turns it by 10 deg
   const nlohmann::json& first = s["phases"].at(0);
   EXPECT_EQ(first["phase"], "phase1") << s.dump(2);
-  EXPECT_NEAR(first["planned_rotation_deg"].get<double>(), -38.0, 0.5);
-  EXPECT_EQ(first["end_event"], "grasp_lost");
-  for (const nlohmann::json& p : s["phases"]) {
-    if (p["phase"] == "phase1") {
-      EXPECT_LT(std::abs(p["object_rotation_deg"].get<double>()), 10.0) << p.dump();
-    }
-  }
-  EXPECT_GE(s["grasp_lost_events"].get<int>(), 1);
-  EXPECT_LT(std::abs(s["object_rotation_deg"].get<double>()), 15.0);
+  EXPECT_NEAR(first["planned_rotation_deg"].get<double>(), -33.0, 0.5);
+  EXPECT_EQ(first["end_event"], "workspace_limit");
+  EXPECT_GT(-first["object_rotation_deg"].get<double>(), 12.0);
+  EXPECT_LT(-first["object_rotation_deg"].get<double>(), 18.0);
+  EXPECT_EQ(s["status"], "terminated");
+  EXPECT_EQ(s["termination_reason"], "no stable grasp within the workspace");
+  EXPECT_EQ(s["cycles"].get<int>(), 0);
 }
 
 }  // namespace
