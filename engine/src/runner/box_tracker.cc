@@ -8,6 +8,30 @@
 
 namespace haptex {
 
+namespace {
+
+// One Gauss-Newton step: adds the weak prior toward the update's starting pose (c0, theta0) to the
+// normal equations, solves them and moves the pose. False when the iteration is done (the step is
+// negligible or not finite).
+bool prior_and_step(const BoxTrackerConfig& config, Eigen::Matrix3d JtJ, Eigen::Vector3d Jtr, Vec2 c0,
+                    double theta0, Vec2& centre, double& theta) {
+  const double wp = config.prior_position_weight, wa = config.prior_angle_weight_m;
+  JtJ(0, 0) += wp * wp;
+  JtJ(1, 1) += wp * wp;
+  JtJ(2, 2) += wa * wa;
+  Jtr(0) += wp * wp * (centre.x - c0.x);
+  Jtr(1) += wp * wp * (centre.y - c0.y);
+  Jtr(2) += wa * wa * (theta - theta0);
+  const Eigen::Vector3d step = -JtJ.ldlt().solve(Jtr);
+  if (!step.allFinite()) return false;
+  centre.x += step(0);
+  centre.y += step(1);
+  theta += step(2);
+  return !(step.head<2>().norm() < 1e-9 && std::abs(step(2)) < 1e-9);
+}
+
+}  // namespace
+
 void BoxTracker::reset(Vec2 centre_W_m, double theta_W_rad) {
   centre_ = centre_W_m;
   theta_ = theta_W_rad;
@@ -140,19 +164,7 @@ bool BoxTracker::update_ellipse(const Vec2* points_W_m, const Vec2* normals_out_
       Jtr += w * J.transpose() * r;
       sum_sq += d * d;
     }
-    const double wp = config_.prior_position_weight, wa = config_.prior_angle_weight_m;
-    JtJ(0, 0) += wp * wp;
-    JtJ(1, 1) += wp * wp;
-    JtJ(2, 2) += wa * wa;
-    Jtr(0) += wp * wp * (centre_.x - c0.x);
-    Jtr(1) += wp * wp * (centre_.y - c0.y);
-    Jtr(2) += wa * wa * (theta_ - theta0);
-    const Eigen::Vector3d step = -JtJ.ldlt().solve(Jtr);
-    if (!step.allFinite()) break;
-    centre_.x += step(0);
-    centre_.y += step(1);
-    theta_ += step(2);
-    if (step.head<2>().norm() < 1e-9 && std::abs(step(2)) < 1e-9) break;
+    if (!prior_and_step(config_, JtJ, Jtr, c0, theta0, centre_, theta_)) break;
   }
   rms_m_ = std::sqrt(sum_sq / n);
   return true;
@@ -173,7 +185,7 @@ bool BoxTracker::update(const Vec2* points_W_m, const Vec2* normals_out_W, int n
     for (int i = 0; i < n; ++i) {
       const Vec2 p = points_W_m[i];
       Vec2 g{};
-      const double d = signed_distance_m(p, centre_, theta_, h, &g, config_.shape);
+      const double d = signed_distance_m(p, centre_, theta_, h, &g);
       sum_sq += d * d;
       // d depends on the pose through q = R(-theta) (p - c): dd/dc = -g_W; dd/dtheta = g_W . (z x (p - c))
       // with the sign of a rotation of the rectangle: turning it by +dtheta moves the point by
@@ -186,27 +198,14 @@ bool BoxTracker::update(const Vec2* points_W_m, const Vec2* normals_out_W, int n
       // the contact's tangent line supports the rectangle: n . (p - c) = support(n)
       const Vec2 nrm = normals_out_W[i];
       double ds_dtheta = 0.0;
-      const double s = (nrm.x * rx + nrm.y * ry) - support_m(nrm, theta_, h, &ds_dtheta, config_.shape);
+      const double s = (nrm.x * rx + nrm.y * ry) - support_m(nrm, theta_, h, &ds_dtheta);
       const Eigen::Vector3d Js(-nrm.x, -nrm.y, -ds_dtheta);
       const double ws = std::abs(s) <= config_.huber_m ? 1.0 : config_.huber_m / std::abs(s);
       JtJ += ws * Js * Js.transpose();
       Jtr += ws * Js * s;
       sum_sq += s * s;
     }
-    // prior toward the previous pose
-    const double wp = config_.prior_position_weight, wa = config_.prior_angle_weight_m;
-    JtJ(0, 0) += wp * wp;
-    JtJ(1, 1) += wp * wp;
-    JtJ(2, 2) += wa * wa;
-    Jtr(0) += wp * wp * (centre_.x - c0.x);
-    Jtr(1) += wp * wp * (centre_.y - c0.y);
-    Jtr(2) += wa * wa * (theta_ - theta0);
-    const Eigen::Vector3d step = -JtJ.ldlt().solve(Jtr);
-    if (!step.allFinite()) break;
-    centre_.x += step(0);
-    centre_.y += step(1);
-    theta_ += step(2);
-    if (step.head<2>().norm() < 1e-9 && std::abs(step(2)) < 1e-9) break;
+    if (!prior_and_step(config_, JtJ, Jtr, c0, theta0, centre_, theta_)) break;
   }
   rms_m_ = std::sqrt(sum_sq / (2 * n));
   return true;
