@@ -140,7 +140,26 @@ TEST_F(BrowserTest, ExplorationRunReport) {
   EXPECT_NE(page.dom.find("id=\"plot-curvature\""), std::string::npos);
   EXPECT_NE(page.dom.find("not estimated in this run"), std::string::npos) << "no object_model.json yet";
   EXPECT_GT(count(page.dom, "class=\"contact\""), 0u) << "contact points are drawn";
+  // the planner's circle model at the estimated pose
+  EXPECT_TRUE(std::regex_search(page.dom, std::regex("<circle[^>]*class=\"model\"")));
   screenshot(run + "/report.html", kShots + "/exploration_report.png");
+}
+
+// An ellipse (or box) planner model is drawn as its outline at the estimated pose, turned by the
+// estimated orientation, not as a circle: the mustard bottle's 89 x 50 mm ellipse.
+TEST_F(BrowserTest, AnEllipseModelIsDrawnAsItsOutline) {
+  const std::string run = dir_ + "/run";
+  const test::CommandResult r = run_command(quote(kHaptex) + " run " +
+                                            quote(kSource + "/experiments/meshes/explore_mustard_bottle.yaml") +
+                                            " --set duration_s=0.6 --out " + quote(run));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const Page page = load(run + "/report.html", "#selftest");
+  expect_clean_pass(page, "report.html");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(page.dom, m, std::regex("<path d=\"(M[^\"]*Z)\"[^>]*class=\"model\""))) << "no model outline";
+  EXPECT_EQ(count(m[1].str(), "L"), 71u) << "72 points round the ellipse";
+  EXPECT_FALSE(std::regex_search(page.dom, std::regex("<circle[^>]*class=\"model\"")));
+  screenshot(run + "/report.html", kShots + "/ellipse_model_report.png");
 }
 
 // The ridge run's stick-slip, as Fig. 4 marks it on the force trace: every detected event and

@@ -249,8 +249,17 @@ function animation() {
     dyn.replaceChildren();
     drawObject(dyn, fr, view, "anim");
     if (SCENE.planner_model && fr.est && fr.est.every(finite)) {
-      const r = SCENE.planner_model.radius_m;
-      dyn.append(s("circle", { cx: view.X(fr.est[0]), cy: view.Y(fr.est[1]), r: r * view.k, fill: "none", stroke: "#6b3fa0", "stroke-width": 1.3, "stroke-dasharray": "6 4", class: "model" }));
+      const m = SCENE.planner_model, style = { fill: "none", stroke: "#6b3fa0", "stroke-width": 1.3, "stroke-dasharray": "6 4", class: "model" };
+      if (m.shape === "box" || m.shape === "ellipse") {
+        // the outline in the model's frame, turned by the estimated orientation
+        const hx = m.size_m[0] / 2, hy = m.size_m[1] / 2, c = Math.cos(fr.est[2]), sn = Math.sin(fr.est[2]);
+        const local = m.shape === "box" ? [[hx, hy], [-hx, hy], [-hx, -hy], [hx, -hy]]
+          : Array.from({ length: 72 }, (_, k) => [hx * Math.cos(k * Math.PI / 36), hy * Math.sin(k * Math.PI / 36)]);
+        const d = local.map(([x, y], k) => (k ? "L" : "M") + view.X(fr.est[0] + c * x - sn * y).toFixed(1) + " " + view.Y(fr.est[1] + sn * x + c * y).toFixed(1)).join("") + "Z";
+        dyn.append(s("path", Object.assign({ d }, style)));
+      } else {
+        dyn.append(s("circle", Object.assign({ cx: view.X(fr.est[0]), cy: view.Y(fr.est[1]), r: m.radius_m * view.k }, style)));
+      }
     }
     // the contacts so far, carried with the object
     if (SCENE.object.contour_O && fr.obj.every(finite)) {

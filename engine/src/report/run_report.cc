@@ -469,8 +469,15 @@ json scene_json(const Inputs& in) {
     object["perimeter_m"] = in.truth->perimeter_m;
   }
   scene["object"] = std::move(object);
-  if (c.exploration.enabled)
-    scene["planner_model"] = {{"radius_m", c.exploration.object_model.radius_m}};
+  if (c.exploration.enabled) {
+    // what the planner assumed, drawn at the estimated pose: a circle, or a box or an ellipse of
+    // size_m turned by the estimated orientation
+    const PlannerObjectModel& m = c.exploration.object_model;
+    const char* shape = m.shape == PlannerModelShape::box       ? "box"
+                        : m.shape == PlannerModelShape::ellipse ? "ellipse"
+                                                                 : "circle";
+    scene["planner_model"] = {{"shape", shape}, {"radius_m", m.radius_m}, {"size_m", {m.size_m.x, m.size_m.y}}};
+  }
   return scene;
 }
 
