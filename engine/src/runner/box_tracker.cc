@@ -38,26 +38,11 @@ void BoxTracker::reset(Vec2 centre_W_m, double theta_W_rad) {
   rms_m_ = 0.0;
 }
 
-double BoxTracker::signed_distance_m(Vec2 p_W, Vec2 c_W, double theta_rad, Vec2 h, Vec2* gradient_W,
-                                     TrackedShape shape) {
+double BoxTracker::signed_distance_m(Vec2 p_W, Vec2 c_W, double theta_rad, Vec2 h, Vec2* gradient_W) {
   const double cs = std::cos(theta_rad), sn = std::sin(theta_rad);
   const double dx = p_W.x - c_W.x, dy = p_W.y - c_W.y;
   // the point in the rectangle's frame
   const double qx = cs * dx + sn * dy, qy = -sn * dx + cs * dy;
-  if (shape == TrackedShape::ellipse) {
-    // G = sqrt(F) with F = (qx/a)^2 + (qy/b)^2: grad G = (qx/a^2, qy/b^2) / G
-    const double a2 = h.x * h.x, b2 = h.y * h.y;
-    const double G = std::sqrt(qx * qx / a2 + qy * qy / b2);
-    const double gqx = qx / a2, gqy = qy / b2;  // G * grad G
-    const double norm = std::hypot(gqx, gqy);
-    if (G < 1e-9 || norm <= 0.0) {  // at the centre: the nearest boundary is the minor axis' end
-      if (gradient_W) *gradient_W = h.x <= h.y ? Vec2{cs, sn} : Vec2{-sn, cs};
-      return -std::min(h.x, h.y);
-    }
-    const double d = (G - 1.0) * G / norm;
-    if (gradient_W) *gradient_W = {(cs * gqx - sn * gqy) / norm, (sn * gqx + cs * gqy) / norm};
-    return d;
-  }
   const double ex = std::abs(qx) - h.x, ey = std::abs(qy) - h.y;
   double d, gx, gy;  // distance and gradient in the rectangle's frame
   if (ex > 0.0 || ey > 0.0) {  // outside: distance to the nearest boundary point
@@ -79,15 +64,8 @@ double BoxTracker::signed_distance_m(Vec2 p_W, Vec2 c_W, double theta_rad, Vec2 
 }
 
 Vec2 BoxTracker::lowest_corner_W(Vec2 c_W, double theta_rad, Vec2 h, double side, TrackedShape shape) {
+  if (shape == TrackedShape::ellipse) return ellipse_point_with_normal_W({0.0, -1.0}, c_W, theta_rad, h);
   const double cs = std::cos(theta_rad), sn = std::sin(theta_rad);
-  if (shape == TrackedShape::ellipse) {
-    // the boundary point whose outward normal is -y: q = (a^2 m_x, b^2 m_y) / support, m = -y in
-    // the ellipse's frame
-    const double mx = -sn, my = -cs;
-    const double s = std::hypot(h.x * mx, h.y * my);
-    const double qx = h.x * h.x * mx / s, qy = h.y * h.y * my / s;
-    return {c_W.x + cs * qx - sn * qy, c_W.y + sn * qx + cs * qy};
-  }
   std::array<Vec2, 4> v;
   double lowest = std::numeric_limits<double>::infinity();
   for (int k = 0; k < 4; ++k) {
@@ -116,15 +94,10 @@ double BoxTracker::tilt_from_face_rad(double theta_rad) {
   return std::remainder(theta_rad, 0.5 * 3.14159265358979323846);
 }
 
-double BoxTracker::support_m(Vec2 n, double theta_rad, Vec2 h, double* d_dtheta, TrackedShape shape) {
+double BoxTracker::support_m(Vec2 n, double theta_rad, Vec2 h, double* d_dtheta) {
   const double cs = std::cos(theta_rad), sn = std::sin(theta_rad);
   const double nu = n.x * cs + n.y * sn;   // along the rectangle's x axis u
   const double nv = -n.x * sn + n.y * cs;  // along its y axis v
-  if (shape == TrackedShape::ellipse) {
-    const double s = std::hypot(h.x * nu, h.y * nv);
-    if (d_dtheta) *d_dtheta = s > 0.0 ? (h.x * h.x - h.y * h.y) * nu * nv / s : 0.0;
-    return s;
-  }
   // du/dtheta = v, dv/dtheta = -u
   if (d_dtheta) *d_dtheta = h.x * std::copysign(1.0, nu) * nv - h.y * std::copysign(1.0, nv) * nu;
   return h.x * std::abs(nu) + h.y * std::abs(nv);

@@ -17,8 +17,7 @@
 // tangent it is where on the ellipse the contact lies, which a turn moves to first order
 // ((a^2 - b^2) / a per radian at the ends of the long axis) while the support changes only to
 // second order there: contacts at the ends of the axes, as in a pinch on the palm, show the
-// orientation only through it. (signed_distance_m with TrackedShape::ellipse is the first-order
-// distance (sqrt(F) - 1) / |grad sqrt(F)|, F = (x/a)^2 + (y/b)^2 in its frame.)
+// orientation only through it.
 // No allocation after construction; deterministic.
 #pragma once
 
@@ -60,8 +59,7 @@ class BoxTracker {
 
   // Signed distance from the rectangle (centre c, orientation theta, half extents h) to p: < 0
   // inside. gradient_W (optional): its gradient with respect to p, in W.
-  static double signed_distance_m(Vec2 p_W, Vec2 c_W, double theta_rad, Vec2 h, Vec2* gradient_W = nullptr,
-                                  TrackedShape shape = TrackedShape::rectangle);
+  static double signed_distance_m(Vec2 p_W, Vec2 c_W, double theta_rad, Vec2 h, Vec2* gradient_W = nullptr);
 
   // The lowest corner in W of the rectangle at the given pose: of the corners within 1 mm of the
   // lowest height, the one furthest toward `side` (+1: +x, -1: -x). An ellipse's lowest point.
@@ -71,8 +69,7 @@ class BoxTracker {
   static double support_height_m(double theta_rad, Vec2 h, TrackedShape shape = TrackedShape::rectangle);
   // Extent of the rectangle (orientation theta, half extents h) from its centre along the unit
   // direction n (its support function), and the derivative of that extent with respect to theta.
-  static double support_m(Vec2 n, double theta_rad, Vec2 h, double* d_dtheta = nullptr,
-                          TrackedShape shape = TrackedShape::rectangle);
+  static double support_m(Vec2 n, double theta_rad, Vec2 h, double* d_dtheta = nullptr);
   // How far a rectangle at orientation theta is turned from lying on a face, in (-pi/4, pi/4].
   static double tilt_from_face_rad(double theta_rad);
 

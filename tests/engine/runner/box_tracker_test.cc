@@ -191,7 +191,14 @@ Touch on_ellipse(Vec2 c, double theta, double t) {
   return on_box(c, theta, q, {nx / len, ny / len});
 }
 
-// Support, lowest point and the point with a given normal, against the parametric ellipse.
+// (x/a)^2 + (y/b)^2 - 1 of a point in W, for the ellipse at (c, theta): 0 on its boundary.
+double ellipse_residual(Vec2 p, Vec2 c, double theta) {
+  const double dx = p.x - c.x, dy = p.y - c.y, cs = std::cos(theta), sn = std::sin(theta);
+  const double qx = cs * dx + sn * dy, qy = -sn * dx + cs * dy;
+  return qx * qx / (kAxes.x * kAxes.x) + qy * qy / (kAxes.y * kAxes.y) - 1.0;
+}
+
+// Support height, lowest point and the point with a given normal, against the parametric ellipse.
 TEST(EllipseModel, SupportLowestPointAndThePointWithANormal) {
   const auto E = TrackedShape::ellipse;
   EXPECT_NEAR(BoxTracker::support_height_m(0.0, kAxes, E), kAxes.y, 1e-15);
@@ -203,23 +210,23 @@ TEST(EllipseModel, SupportLowestPointAndThePointWithANormal) {
       const Vec2 q = BoxTracker::ellipse_point_with_normal_W(k.n, c, th, kAxes);
       EXPECT_NEAR(q.x, k.p.x, 1e-12) << th << " " << t;
       EXPECT_NEAR(q.y, k.p.y, 1e-12) << th << " " << t;
-      // the support along the normal reaches that point, and the point is on the boundary
-      double ds = 0.0;
-      EXPECT_NEAR(BoxTracker::support_m(k.n, th, kAxes, &ds, E), (k.p.x - c.x) * k.n.x + (k.p.y - c.y) * k.n.y, 1e-12);
-      const double e = 1e-7;
-      const double ds_num = (BoxTracker::support_m(k.n, th + e, kAxes, nullptr, E) -
-                             BoxTracker::support_m(k.n, th - e, kAxes, nullptr, E)) / (2 * e);
-      EXPECT_NEAR(ds, ds_num, 1e-7);
-      EXPECT_NEAR(BoxTracker::signed_distance_m(k.p, c, th, kAxes, nullptr, E), 0.0, 1e-12);
     }
-    // the lowest point is the one whose normal is -y, and it lies support_height below the centre
+    // the lowest point is the parametric ellipse's lowest (sampled finely), support_height below
+    // the centre
     const Vec2 low = BoxTracker::lowest_corner_W(c, th, kAxes, 1.0, E);
-    const Vec2 q = BoxTracker::ellipse_point_with_normal_W({0.0, -1.0}, c, th, kAxes);
-    EXPECT_NEAR(low.x, q.x, 1e-12);
+    Touch lowest = on_ellipse(c, th, 0.0);
+    for (int k = 1; k < 200000; ++k) {
+      const Touch p = on_ellipse(c, th, 2 * kPi * k / 200000);
+      if (p.p.y < lowest.p.y) lowest = p;
+    }
+    // the sampling's step there is < 1.4 um along x, and its lowest sample lies at most
+    // a (step)^2 / 2 ~ 2e-11 m above the true lowest point, never below it
+    EXPECT_NEAR(low.x, lowest.p.x, 2e-6);
+    EXPECT_LE(low.y, lowest.p.y + 1e-15);
+    EXPECT_GT(low.y, lowest.p.y - 1e-10);
     EXPECT_NEAR(c.y - low.y, BoxTracker::support_height_m(th, kAxes, E), 1e-12);
+    EXPECT_NEAR(ellipse_residual(low, c, th), 0.0, 1e-12);
   }
-  // a circle's first-order distance is exact
-  EXPECT_NEAR(BoxTracker::signed_distance_m({0.03, 0.0}, {0.0, 0.0}, 0.3, {0.02, 0.02}, nullptr, E), 0.01, 1e-15);
 }
 
 // A pinch at the ends of the long axis and the palm under it, as on the palm in phase 1: the
@@ -254,7 +261,7 @@ TEST(EllipseModel, ThePlannersSurfacePointIsOnTheEllipse) {
   for (double a = -3.0; a < 3.2; a += 0.3) {
     const haptex::exploration::ModelSurfacePoint s = haptex::exploration::model_surface_at(o, a);
     const Vec2 p{s.p_W.x, s.p_W.y};
-    EXPECT_NEAR(BoxTracker::signed_distance_m(p, c, o.X_WO.theta_rad, kAxes, nullptr, TrackedShape::ellipse), 0.0, 1e-12);
+    EXPECT_NEAR(ellipse_residual(p, c, o.X_WO.theta_rad), 0.0, 1e-12);
     // on the ray at angle a from the centre, in the model's frame
     EXPECT_NEAR(std::remainder(std::atan2(p.y - c.y, p.x - c.x) - o.X_WO.theta_rad - a, 2 * kPi), 0.0, 1e-12);
     const Vec2 q = BoxTracker::ellipse_point_with_normal_W({s.n_W.x, s.n_W.y}, c, o.X_WO.theta_rad, kAxes);
