@@ -370,14 +370,18 @@ int cmd_import_mesh(ImportMeshOptions o) {
   }
 
   std::string collision_file;
+  MeshCollision collision_mode = MeshCollision::slabs;
   if (o.collision.rfind("file:", 0) == 0) {
+    collision_mode = MeshCollision::file;
     collision_file = o.collision.substr(5);
     LoadedMesh pieces = load_mesh(collision_file, scale);
     place_mesh(pieces, X_OM);
     std::printf("  collision: %zu convex pieces from %s\n", pieces.pieces.size(), collision_file.c_str());
   } else if (o.collision == "decomposition") {
+    collision_mode = MeshCollision::decomposition;
     std::printf("  collision: %zu convex pieces (the file's own objects)\n", mesh.pieces.size());
   } else if (o.collision == "hull") {
+    collision_mode = MeshCollision::hull;
     std::printf("  collision: one convex hull%s\n", section.loops.size() == 1 ? "" : " (the section has several loops: consider a decomposition)");
   } else if (o.collision != "slabs") {
     throw UsageError("--collision " + o.collision + ": allowed hull, decomposition, slabs, file:<path>");
@@ -386,15 +390,12 @@ int cmd_import_mesh(ImportMeshOptions o) {
     // What the pads will feel against what the scoring calls the truth: the collision pieces'
     // signed distance at each true-contour point, the smallest over the pads' slab (the outline
     // there). > 0: the collision surface lies inside the truth; < 0: it stands out.
-    truth.mesh.collision = o.collision == "hull"            ? MeshCollision::hull
-                           : o.collision == "decomposition" ? MeshCollision::decomposition
-                           : o.collision == "slabs"         ? MeshCollision::slabs
-                                                            : MeshCollision::file;
+    truth.mesh.collision = collision_mode;
     truth.mesh.collision_file = collision_file;
     try {
       const ObjectGeometry geometry = build_object_geometry(truth);
       const ObjectDistanceField field(geometry);
-      if (o.collision == "slabs") std::printf("  collision: %zu convex slabs along z\n", geometry.parts.size());
+      if (collision_mode == MeshCollision::slabs) std::printf("  collision: %zu convex slabs along z\n", geometry.parts.size());
       constexpr int kSlabSamples = 17;
       double sum = 0.0, inside_max = 0.0, outside_max = 0.0;
       for (const Vec2& p : contour->points_O) {

@@ -212,8 +212,11 @@ TEST(MeshSlabs, PointsOfASlabThroughABoxAreItsSectionOnBothPlanes) {
     if (std::abs(std::abs(p.x) - 0.02) < 1e-15 && std::abs(std::abs(p.y) - 0.01) < 1e-15) ++corners;
   }
   EXPECT_GE(corners, 8);  // the four vertical edges, on both planes
-  // a slab that holds vertices keeps them; one beyond the mesh has no points
-  EXPECT_EQ(slab_points(make_box_mesh(0.02, 0.01, 0.03), 0.025, 0.04).size() >= 4, true);
+  // a slab that holds the top's 4 vertices keeps them (with the crossings at z = 25 mm); one
+  // beyond the mesh has no points
+  int top = 0;
+  for (const Vec3& p : slab_points(make_box_mesh(0.02, 0.01, 0.03), 0.025, 0.04)) top += p.z == 0.03 ? 1 : 0;
+  EXPECT_EQ(top, 4);
   EXPECT_TRUE(slab_points(make_box_mesh(0.02, 0.01, 0.03), 0.04, 0.05).empty());
 }
 
