@@ -167,10 +167,17 @@ class FingertipForceSensor : public haptex::plugin::Sensor {
       flt.y[i] += alpha * (truth[i] - flt.y[i]);
     }
     flt.started = true;
+    // the three draws in one call when the host has the batch call (the same values)
     const haptex_rng& rng = input.rng;
-    const double n_meas = flt.y[0] + noise_N_ * rng.normal(rng.context);
-    const double t_meas = flt.y[1] + noise_N_ * rng.normal(rng.context);
-    const double m_meas = flt.y[2] + moment_noise_Nm_ * rng.normal(rng.context);
+    double z[3];
+    if (rng.normal_fill != nullptr) {
+      rng.normal_fill(rng.context, z, 3);
+    } else {
+      for (double& zi : z) zi = rng.normal(rng.context);
+    }
+    const double n_meas = flt.y[0] + noise_N_ * z[0];
+    const double t_meas = flt.y[1] + noise_N_ * z[1];
+    const double m_meas = flt.y[2] + moment_noise_Nm_ * z[2];
 
     ch[0] = n_meas;
     ch[1] = fx_T;

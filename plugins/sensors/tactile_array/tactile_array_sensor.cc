@@ -191,19 +191,30 @@ class TactileArraySensor : public haptex::plugin::Sensor {
     tac::ContactSolution solution;
     if (normal_force_N > 0.0) {
       const haptex_shape_query& q = input.object_shape;
-      auto sdf = [&q](double x, double y, double z) { return q.signed_distance_m(q.context, x, y, z); };
-      if (std::isnan(sdf(X_OT.x_m, X_OT.y_m, 0.0)))
-        throw std::runtime_error("haptex.sensor.tactile_array: the object's shape query returned NaN");
+      // every answer of the host's query is checked (a NaN would steer the search anywhere): a
+      // comparison per call, instead of a distance evaluation of its own per tick
+      bool query_nan = false;
+      auto sdf = [&q, &query_nan](double x, double y, double z) {
+        const double d = q.signed_distance_m(q.context, x, y, z);
+        query_nan |= std::isnan(d);
+        return d;
+      };
       if (q.ray_gap_m != nullptr) {
         // the host's exact ray query: one call per cell instead of marching on the distance
-        auto ray_gap = [&q](double px, double py, double pz, double nx, double ny) {
-          return q.ray_gap_m(q.context, px, py, pz, nx, ny, kMaxGap_m);
+        auto ray_gap = [&q, &query_nan](double px, double py, double pz, double nx, double ny) {
+          const double g = q.ray_gap_m(q.context, px, py, pz, nx, ny, kMaxGap_m);
+          query_nan |= std::isnan(g);
+          return g;
         };
         auto gap = [&](int iu, int iv, double /*cutoff_m*/) { return tip.rays.gap_by_query_m(ray_gap, iu, iv); };
         solution = tip.model.solve(gap, normal_force_N, tip.seeds.data(), num_seeds);
       } else {
         auto gap = [&](int iu, int iv, double cutoff_m) { return tip.rays.gap_m(sdf, iu, iv, kMaxGap_m, cutoff_m); };
         solution = tip.model.solve(gap, normal_force_N, tip.seeds.data(), num_seeds);
+      }
+      if (query_nan) {
+        tip.model.clear();
+        throw std::runtime_error("haptex.sensor.tactile_array: the object's shape query returned NaN");
       }
       if (solution.status == tac::ContactSolution::Status::ok && solution.min_gap_m > kPadTolerance_m) {
         tip.model.clear();  // the pad is nowhere near the surface: nothing to press on

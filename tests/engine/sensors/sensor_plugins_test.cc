@@ -371,6 +371,25 @@ TEST_F(TactilePlugin, ContactsOffThePadAndAMissingShapeQuery) {
   in.object_shape.signed_distance_m = nullptr;
   EXPECT_EQ(lib.descriptor->step(sensor.handle, &in, &out, &sensor.error), HAPTEX_ERROR);
   EXPECT_NE(std::string(sensor.error.message).find("shape query"), std::string::npos) << sensor.error.message;
+  // a shape query that answers NaN where the array looks fails the step, with the exact ray
+  // query and without it
+  struct NaNShape {
+    static double sdf(void*, double, double, double) { return std::numeric_limits<double>::quiet_NaN(); }
+    static double ray_gap(void*, double, double, double, double, double, double) {
+      return std::numeric_limits<double>::quiet_NaN();
+    }
+  };
+  for (const bool with_ray_query : {false, true}) {
+    Scene touching(0.0, 0.0);
+    in = touching.input(with_ray_query);
+    // (with the ray query only that answers NaN: the distance is the ball's)
+    if (with_ray_query)
+      in.object_shape.ray_gap_m = &NaNShape::ray_gap;
+    else
+      in.object_shape.signed_distance_m = &NaNShape::sdf;
+    EXPECT_EQ(lib.descriptor->step(sensor.handle, &in, &out, &sensor.error), HAPTEX_ERROR) << with_ray_query;
+    EXPECT_NE(std::string(sensor.error.message).find("returned NaN"), std::string::npos) << sensor.error.message;
+  }
 }
 
 TEST_F(TactilePlugin, OneFingerOnlyAndBadParametersFailCreate) {
