@@ -4,6 +4,7 @@
 // saturation, quantisation -> centroid, force and sharpness. The model is
 // haptex/tactile_model.hpp; README.md beside this file lists the parameters and channels.
 #include <haptex/plugin.hpp>
+#include <haptex/pad_contact.hpp>
 #include <haptex/tactile_model.hpp>
 
 #include <algorithm>
@@ -21,11 +22,7 @@ namespace {
 namespace tac = haptex::tactile;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kMaxGap_m = 0.01;  // rays longer than this count as missing the object
-// A contact loads the array only if its point on the link lies within this distance of the pad's
-// surface (others are on the distal link's capsule), and an image is made only if the pad comes
-// this close to the object somewhere (Bullet reports contacts up to its collision margins).
-constexpr double kPadTolerance_m = 0.001;
+constexpr const char* kPluginName = "haptex.sensor.tactile_array";
 constexpr int kChannelsPerFinger = 10;
 
 // Channel names, per finger, in the order of the values written by step().
@@ -38,10 +35,6 @@ constexpr const char* kChannelNames[HAPTEX_NUM_FINGERS][kChannelsPerFinger] = {
      "right_tactile_centroid_v_m", "right_tactile_true_contact_u_m", "right_tactile_sharpness",
      "right_tactile_spread_u_m", "right_tactile_peak_Pa", "right_tactile_indentation_m",
      "right_tactile_in_contact"}};
-
-bool is_distal_link_of(const haptex_body_ref& b, int finger) {
-  return b.kind == HAPTEX_BODY_FINGER_LINK && b.finger == finger && b.link == HAPTEX_JOINTS_PER_FINGER - 1;
-}
 
 class TactileArraySensor : public haptex::plugin::Sensor {
  public:
@@ -65,7 +58,7 @@ class TactileArraySensor : public haptex::plugin::Sensor {
     if (!problem.empty()) throw std::invalid_argument(problem);
     for (int f = 0; f < HAPTEX_NUM_FINGERS; ++f) {
       if (!enabled_[static_cast<size_t>(f)]) continue;
-      tips_[static_cast<size_t>(f)] = std::make_unique<Tip>(config_);
+      tips_[static_cast<size_t>(f)] = std::make_unique<Tip>(config_, pad_half_depth_m_);
       for (int k = 0; k < kChannelsPerFinger; ++k) {
         channels_.names[channels_.count] = kChannelNames[f][k];
         channels_.values[channels_.count] = kNaN;
@@ -93,7 +86,7 @@ class TactileArraySensor : public haptex::plugin::Sensor {
       Tip* tip = tips_[static_cast<size_t>(f)].get();
       if (!tip) continue;
       haptex_tactile_frame& frame = out.tactile[out.num_tactile++];
-      sense(input, view, R_WO, f, *tip, frame, &channels_.values[channel]);
+      sense(input, R_WO, f, *tip, frame, &channels_.values[channel]);
       channel += kChannelsPerFinger;
     }
   }
@@ -101,29 +94,11 @@ class TactileArraySensor : public haptex::plugin::Sensor {
   const haptex_channels* channels() override { return &channels_; }
 
  private:
-  struct Rotation {  // cos and sin of a planar rotation angle
-    double c = 1.0, s = 0.0;
-  };
+  using Rotation = tac::PadContact::Rotation;
   struct Tip {
-    explicit Tip(const tac::ArrayConfig& c) : model(c), rays(model.grid_u(), model.grid_v()) {}
-    tac::ArrayModel model;
-    tac::PadRays rays;
-    std::array<tac::GridPoint, HAPTEX_MAX_CONTACTS> seeds{};
-    // round pad: the shape half_arc_rad was computed for (NaN: none yet)
-    double arc_radius_m = kNaN, arc_half_width_m = kNaN, half_arc_rad = kNaN;
+    Tip(const tac::ArrayConfig& c, double pad_half_depth_m) : contact(c, pad_half_depth_m, kPluginName) {}
+    tac::PadContact contact;  // the pad's Winkler contact: load, gap, pressure
   };
-
-  // Whether a point (x_T, y_T) of the distal link lies on the pad's surface (within tolerance).
-  // half_arc_rad: asin(min(1, half width / radius)) of a round pad.
-  // u_m: the point's u on the pad (PadRays::u_of_point_T; for a round pad the arc length R·φ, which
-  // the caller needs anyway, so the arc test costs no second atan2).
-  static bool on_pad(const haptex_finger_state& finger, bool round, double half_arc_rad, double x_T, double y_T,
-                     double u_m) {
-    if (!round) return std::abs(x_T) <= kPadTolerance_m && std::abs(y_T) <= finger.tip_half_width_m + kPadTolerance_m;
-    const double R = finger.tip_radius_m;
-    const double r = std::hypot(x_T + R, y_T);
-    return std::abs(r - R) <= kPadTolerance_m && x_T + R > 0.0 && std::abs(u_m) <= R * half_arc_rad + kPadTolerance_m;
-  }
 
   static std::array<double, HAPTEX_MAX_TACTILE_ELEMENTS> make_nan_block() {
     std::array<double, HAPTEX_MAX_TACTILE_ELEMENTS> a;
@@ -149,82 +124,13 @@ class TactileArraySensor : public haptex::plugin::Sensor {
     return c;
   }
 
-  void sense(const haptex_sensor_input& input, const haptex_world_view& view, Rotation R_WO, int f, Tip& tip,
-             haptex_tactile_frame& frame, double* ch) {
-    const haptex_finger_state& finger = view.fingers[f];
-    const tac::Pose2d X_WT{finger.X_WT.x_m, finger.X_WT.y_m, finger.X_WT.theta_rad};
-    const bool round = finger.tip_shape == HAPTEX_TIP_ROUND && finger.tip_radius_m > 0.0;
-    tip.rays.set_shape(round, finger.tip_radius_m, finger.tip_half_width_m, pad_half_depth_m_);
-    // X_OT = X_WO⁻¹ X_WT from the two rotations' cos and sin (no trigonometry of its own)
-    const Rotation R_WT{std::cos(X_WT.theta_rad), std::sin(X_WT.theta_rad)};
-    const double dx_W = X_WT.x_m - view.X_WO.x_m, dy_W = X_WT.y_m - view.X_WO.y_m;
-    const tac::Pose2d X_OT{R_WO.c * dx_W + R_WO.s * dy_W, -R_WO.s * dx_W + R_WO.c * dy_W,
-                           X_WT.theta_rad - view.X_WO.theta_rad};
-    tip.rays.set_pose(X_OT, R_WT.c * R_WO.c + R_WT.s * R_WO.s, R_WT.s * R_WO.c - R_WT.c * R_WO.s);
-    if (round && (finger.tip_radius_m != tip.arc_radius_m || finger.tip_half_width_m != tip.arc_half_width_m)) {
-      // the pad's half arc angle, for on_pad (once per tip shape, not per contact)
-      tip.arc_radius_m = finger.tip_radius_m;
-      tip.arc_half_width_m = finger.tip_half_width_m;
-      tip.half_arc_rad = std::asin(std::min(1.0, finger.tip_half_width_m / finger.tip_radius_m));
-    }
+  void sense(const haptex_sensor_input& input, Rotation R_WO, int f, Tip& tip, haptex_tactile_frame& frame,
+             double* ch) {
+    const tac::PadContact::Result contact = tip.contact.solve(input, R_WO, f);
+    const double normal_force_N = contact.normal_force_N;
+    const tac::ContactSolution& solution = contact.solution;
 
-    // the normal force this fingertip applied on the object, the contact points on the pad (as
-    // search seeds) and their force-weighted mean (the true contact location)
-    const double c = R_WT.c, s = R_WT.s;
-    double normal_force_N = 0.0, u_weighted = 0.0;  // over the contacts on the pad
-    int num_seeds = 0;
-    for (int i = 0; i < view.num_contacts && i < HAPTEX_MAX_CONTACTS; ++i) {
-      const haptex_contact& k = view.contacts[i];
-      const bool a_is_tip = is_distal_link_of(k.body_a, f) && k.body_b.kind == HAPTEX_BODY_OBJECT;
-      const bool b_is_tip = is_distal_link_of(k.body_b, f) && k.body_a.kind == HAPTEX_BODY_OBJECT;
-      if (!a_is_tip && !b_is_tip) continue;
-      const haptex_vec2 p_W = a_is_tip ? k.p_W_on_a : k.p_W_on_b;
-      const double dx = p_W.x - X_WT.x_m, dy = p_W.y - X_WT.y_m;
-      const double x_T = c * dx + s * dy, y_T = -s * dx + c * dy;
-      const double u = tip.rays.u_of_point_T(x_T, y_T);
-      if (!on_pad(finger, round, tip.half_arc_rad, x_T, y_T, u)) continue;
-      tip.seeds[static_cast<size_t>(num_seeds++)] = tip.model.nearest_cell(u, k.z_W_m);
-      normal_force_N += k.normal_force_N;
-      u_weighted += k.normal_force_N * u;
-    }
-
-    tac::ContactSolution solution;
-    if (normal_force_N > 0.0) {
-      const haptex_shape_query& q = input.object_shape;
-      // every answer of the host's query is checked (a NaN would steer the search anywhere): a
-      // comparison per call, instead of a distance evaluation of its own per tick
-      bool query_nan = false;
-      auto sdf = [&q, &query_nan](double x, double y, double z) {
-        const double d = q.signed_distance_m(q.context, x, y, z);
-        query_nan |= std::isnan(d);
-        return d;
-      };
-      if (q.ray_gap_m != nullptr) {
-        // the host's exact ray query: one call per cell instead of marching on the distance
-        auto ray_gap = [&q, &query_nan](double px, double py, double pz, double nx, double ny) {
-          const double g = q.ray_gap_m(q.context, px, py, pz, nx, ny, kMaxGap_m);
-          query_nan |= std::isnan(g);
-          return g;
-        };
-        auto gap = [&](int iu, int iv, double /*cutoff_m*/) { return tip.rays.gap_by_query_m(ray_gap, iu, iv); };
-        solution = tip.model.solve(gap, normal_force_N, tip.seeds.data(), num_seeds);
-      } else {
-        auto gap = [&](int iu, int iv, double cutoff_m) { return tip.rays.gap_m(sdf, iu, iv, kMaxGap_m, cutoff_m); };
-        solution = tip.model.solve(gap, normal_force_N, tip.seeds.data(), num_seeds);
-      }
-      if (query_nan) {
-        tip.model.clear();
-        throw std::runtime_error("haptex.sensor.tactile_array: the object's shape query returned NaN");
-      }
-      if (solution.status == tac::ContactSolution::Status::ok && solution.min_gap_m > kPadTolerance_m) {
-        tip.model.clear();  // the pad is nowhere near the surface: nothing to press on
-        solution.status = tac::ContactSolution::Status::no_surface;
-      }
-    } else {
-      tip.model.clear();
-    }
-
-    const tac::ArrayModel& model = tip.model;
+    const tac::ArrayModel& model = tip.contact.model();
     const int ne = model.elements();
     model.render(frame.pressure_true_Pa);
     const haptex_rng& rng = input.rng;
@@ -251,7 +157,7 @@ class TactileArraySensor : public haptex::plugin::Sensor {
     frame.pitch_m = config_.pitch_m;
     frame.centroid_u_m = centre.u_m;
     frame.centroid_v_m = centre.v_m;
-    frame.true_contact_u_m = normal_force_N > 0.0 ? u_weighted / normal_force_N : kNaN;
+    frame.true_contact_u_m = contact.true_contact_u_m;
     frame.total_force_N = est.force_N;
 
     ch[0] = frame.total_force_N;
