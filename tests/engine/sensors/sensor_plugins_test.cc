@@ -6,7 +6,10 @@
 //    within 0.1 mm of the true contact, centred or not;
 //  - fingertip_force: truth equals the contact wrench, the first-order low-pass has the right step
 //    response, and intrinsic contact sensing recovers the contact point exactly without noise
-//    (also with friction), and within its noise with the defaults.
+//    (also with friction), and within its noise with the defaults;
+//  - dynamic: a flat pad slid over a rippled plane, h(x) = A sin(2πx/λ), reads the skin
+//    acceleration A (2πV/λ)² through its band-pass, and a stress rate linear in V.
+#include <haptex/dynamic_sensing.hpp>
 #include <haptex/plugin_abi.h>
 
 #include <dlfcn.h>
@@ -419,19 +422,25 @@ TEST(SensorPlugins, StepsAllocateNothing) {
   Library force("fingertip_force.so", "haptex.sensor.fingertip_force");
   ASSERT_TRUE(tactile.descriptor) << tactile.error;
   ASSERT_TRUE(force.descriptor) << force.error;
+  Library dynamic("dynamic_sensors.so", "haptex.sensor.dynamic");
+  ASSERT_TRUE(dynamic.descriptor) << dynamic.error;
   Instance a(tactile.descriptor, ParamSet(*tactile.descriptor));
   Instance b(force.descriptor, ParamSet(*force.descriptor));
-  ASSERT_TRUE(a.handle && b.handle);
+  Instance c(dynamic.descriptor, ParamSet(*dynamic.descriptor, {{"release_mass_kg", 0.001}}));
+  ASSERT_TRUE(a.handle && b.handle && c.handle);
   Scene scene(0.9e-3, -1.2e-3, 0.05);
   auto out = std::make_unique<haptex_sensor_output>();
   const haptex_sensor_input in = scene.input();
   ASSERT_EQ(tactile.descriptor->step(a.handle, &in, out.get(), &a.error), HAPTEX_OK);  // first step
+  ASSERT_EQ(dynamic.descriptor->reset(c.handle, &scene.view, &c.error), HAPTEX_OK);
+  ASSERT_EQ(dynamic.descriptor->step(c.handle, &in, out.get(), &c.error), HAPTEX_OK);
   g_allocations = 0;
   g_count_allocations = true;
   for (int k = 0; k < 200; ++k) {
     scene.view.X_WO.y_m = 0.06 + 1e-5 * (k % 13);  // the contact moves a little
     tactile.descriptor->step(a.handle, &in, out.get(), &a.error);
     force.descriptor->step(b.handle, &in, out.get(), &b.error);
+    dynamic.descriptor->step(c.handle, &in, out.get(), &c.error);
   }
   const long during_steps = g_allocations;
   { std::vector<double> control(100); }  // the counter does see allocations
@@ -511,6 +520,171 @@ TEST_F(ForcePlugin, LowPassStepResponseAndDefaultNoise) {
   EXPECT_NEAR(std::sqrt(sum2 / ticks), 0.02, 0.002);
   // flat tip: u = −m / f_n, σ_u ≈ σ_m / f_n = 1e-4 / 0.3 = 0.33 mm
   EXPECT_NEAR(std::sqrt(u_sum2 / ticks), 1e-4 / kForce_N, 0.05e-3);
+}
+
+// ---------------------------------------------------------------- dynamic sensors
+
+// A plane rippled along x, y <= h(x) = A sin(2πx/λ) (object frame = world), with the left finger's
+// flat pad facing down onto it (theta_T = −π/2: u along +x) at y = 0, pressed with force_N and
+// slid along x at V. The ray query is exact for the pad's vertical rays.
+struct RippledPlane {
+  double amplitude_m, wavelength_m;
+  static double sdf(void* c, double x, double y, double /*z*/) {
+    const RippledPlane& r = *static_cast<RippledPlane*>(c);
+    return y - r.amplitude_m * std::sin(2 * kPi * x / r.wavelength_m);
+  }
+  static double ray_gap(void* c, double x, double y, double z, double nx, double ny, double /*max_gap_m*/) {
+    if (std::abs(nx) > 1e-12 || ny > -0.5) return std::numeric_limits<double>::quiet_NaN();  // vertical rays only
+    return sdf(c, x, y, z);
+  }
+};
+
+struct SlidingPad {
+  haptex_world_view view{};
+  RippledPlane plane;
+  TestRng rng;
+  SlidingPad(double amplitude_m, double wavelength_m, double force_N) : plane{amplitude_m, wavelength_m} {
+    view.struct_size = sizeof(haptex_world_view);
+    view.time_step_s = 1e-3;
+    haptex_finger_state& L = view.fingers[HAPTEX_FINGER_LEFT];
+    L.tip_shape = HAPTEX_TIP_FLAT;
+    L.tip_half_width_m = 0.008;  // the pad covers 24 sub-grid columns: whole ripple periods
+    view.num_contacts = 1;
+    haptex_contact& c = view.contacts[0];
+    c.body_a = {HAPTEX_BODY_OBJECT, -1, -1, 0};
+    c.body_b = {HAPTEX_BODY_FINGER_LINK, HAPTEX_FINGER_LEFT, 2, 0};
+    c.n_W = {0.0, -1.0};
+    c.normal_force_N = force_N;
+    move_to(0.0);
+  }
+  void move_to(double x_m) {
+    view.fingers[HAPTEX_FINGER_LEFT].X_WT = {x_m, 0.0, -kPi / 2};
+    view.contacts[0].p_W_on_b = {x_m, 0.0};
+    view.contacts[0].p_W_on_a = {x_m, 0.0};
+  }
+  haptex_sensor_input input() {
+    return haptex_sensor_input{&view, rng.stream(),
+                               haptex_shape_query{&plane, &RippledPlane::sdf, &RippledPlane::ray_gap}};
+  }
+};
+
+class DynamicPlugin : public ::testing::Test {
+ protected:
+  Library lib{"dynamic_sensors.so", "haptex.sensor.dynamic"};
+  void SetUp() override { ASSERT_TRUE(lib.descriptor) << lib.error; }
+
+  // Slides the pad at V for `ticks` and returns the named channel per tick.
+  std::vector<double> slide(const ParamSet& params, double V_m_s, double amplitude_m, double wavelength_m,
+                            int ticks, const std::string& name) {
+    Instance sensor(lib.descriptor, params);
+    EXPECT_TRUE(sensor.handle) << sensor.error.message;
+    SlidingPad pad(amplitude_m, wavelength_m, 1.2);
+    std::vector<double> out;
+    if (!sensor.handle) return out;
+    EXPECT_EQ(lib.descriptor->reset(sensor.handle, &pad.view, &sensor.error), HAPTEX_OK) << sensor.error.message;
+    for (int k = 0; k < ticks; ++k) {
+      pad.view.tick = static_cast<uint64_t>(k);
+      pad.view.time_s = k * 1e-3;
+      pad.move_to(V_m_s * k * 1e-3);
+      haptex_sensor_output o{};
+      const haptex_sensor_input in = pad.input();
+      EXPECT_EQ(lib.descriptor->step(sensor.handle, &in, &o, &sensor.error), HAPTEX_OK) << sensor.error.message;
+      out.push_back(sensor.channel(name));
+    }
+    return out;
+  }
+};
+
+// Amplitude of the f-Hz component of samples[from, to) (1 ms apart), by least squares.
+double fitted_amplitude(const std::vector<double>& y, double f_Hz, size_t from, size_t to) {
+  double ss = 0, sc = 0, cc = 0, ys = 0, yc = 0;
+  for (size_t k = from; k < to; ++k) {
+    const double w = 2 * kPi * f_Hz * static_cast<double>(k) * 1e-3, s = std::sin(w), c = std::cos(w);
+    ss += s * s;
+    sc += s * c;
+    cc += c * c;
+    ys += y[k] * s;
+    yc += y[k] * c;
+  }
+  const double det = ss * cc - sc * sc;
+  return std::hypot((ys * cc - yc * sc) / det, (yc * ss - ys * sc) / det);
+}
+
+TEST_F(DynamicPlugin, SkinAccelerationOfARipplePassingUnderThePad) {
+  // A = 1 µm, λ = 2 mm (3 sub-grid cells, so the whole pad stays pressed and the Winkler
+  // approach is constant), V = 0.1 m/s: 50 Hz, analytic amplitude A (2πV/λ)² = 0.0987 m/s²
+  const double A = 1e-6, lambda = 0.002, V = 0.1, f = V / lambda;
+  const ParamSet params(*lib.descriptor, {{"accelerometer_size_m", 0.0}, {"accel_noise_m_s2", 0.0},
+                                          {"stress_rate_noise_Pa_s", 0.0}});
+  const std::vector<double> compression = slide(params, V, A, lambda, 1000, "left_skin_compression_true_m");
+  const std::vector<double> accel = slide(params, V, A, lambda, 1000, "left_skin_accel_true_m_s2");
+  ASSERT_EQ(accel.size(), 1000u);
+  // the compression under the accelerometer's cell is the ripple (plus the approach)
+  EXPECT_NEAR(fitted_amplitude(compression, f, 500, 1000), A, 1e-12);
+  const double analytic = A * std::pow(2 * kPi * V / lambda, 2);
+  const double measured = fitted_amplitude(accel, f, 500, 1000);
+  EXPECT_NEAR(measured / analytic, haptex::dynamic::SkinAccelerationChain::gain(f, 5.0, 400.0, 1e-3), 1e-6);
+  EXPECT_NEAR(measured / analytic, 1.0, 0.05);
+  // the measured channel is the true one plus noise of the declared σ
+  const ParamSet noisy(*lib.descriptor, {{"accelerometer_size_m", 0.0}});
+  const std::vector<double> measured_accel = slide(noisy, V, A, lambda, 1000, "left_skin_accel_m_s2");
+  double sum2 = 0.0;
+  for (size_t k = 0; k < accel.size(); ++k) sum2 += std::pow(measured_accel[k] - accel[k], 2);
+  EXPECT_NEAR(std::sqrt(sum2 / 1000.0), 0.002, 0.0003);
+}
+
+TEST_F(DynamicPlugin, StressRateIsLinearInSlidingSpeed) {
+  // λ = 8 mm (12 cells: the pad holds three periods), V = 8 and 16 mm/s: 1 and 2 Hz, far below
+  // the film's 32 Hz corner
+  const double A = 1e-6, lambda = 0.008;
+  const ParamSet params(*lib.descriptor, {{"stress_rate_noise_Pa_s", 0.0}, {"accel_noise_m_s2", 0.0}});
+  double rate[2], stress[2];
+  for (int i = 0; i < 2; ++i) {
+    const double V = 0.008 * (i + 1), f = V / lambda;
+    const std::vector<double> s = slide(params, V, A, lambda, 3000, "left_skin_stress_true_Pa");
+    const std::vector<double> y = slide(params, V, A, lambda, 3000, "left_stress_rate_true_Pa_s");
+    ASSERT_EQ(y.size(), 3000u);
+    stress[i] = fitted_amplitude(s, f, 1000, 3000);
+    rate[i] = fitted_amplitude(y, f, 1000, 3000);
+    // the output is the film stress's rate through the chain: S 2πf times its gain
+    EXPECT_NEAR(rate[i] / (stress[i] * 2 * kPi * f),
+                haptex::dynamic::StressRateChain::rate_gain(f, 0.005, 1.0, 1e-3), 1e-6);
+  }
+  // the film sees the same stress ripple at both speeds, so the rate doubles with V
+  EXPECT_NEAR(stress[1] / stress[0], 1.0, 1e-9);
+  EXPECT_GT(stress[0], 100.0);  // Pa: the ripple loads the film
+  EXPECT_NEAR(rate[1] / rate[0], 2.0, 0.01);
+}
+
+TEST_F(DynamicPlugin, NoContactReadsNothingAndBadParametersFail) {
+  Instance sensor(lib.descriptor, ParamSet(*lib.descriptor, {{"stress_rate_noise_Pa_s", 0.0}, {"accel_noise_m_s2", 0.0}}));
+  ASSERT_TRUE(sensor.handle) << sensor.error.message;
+  SlidingPad pad(1e-6, 0.002, 1.2);
+  pad.view.num_contacts = 0;
+  ASSERT_EQ(lib.descriptor->reset(sensor.handle, &pad.view, &sensor.error), HAPTEX_OK);
+  for (int k = 0; k < 5; ++k) {
+    haptex_sensor_output o{};
+    const haptex_sensor_input in = pad.input();
+    ASSERT_EQ(lib.descriptor->step(sensor.handle, &in, &o, &sensor.error), HAPTEX_OK);
+    EXPECT_EQ(sensor.channel("left_skin_compression_true_m"), 0.0);
+    EXPECT_EQ(sensor.channel("left_skin_stress_true_Pa"), 0.0);
+    EXPECT_EQ(sensor.channel("left_stress_rate_Pa_s"), 0.0);
+    EXPECT_EQ(sensor.channel("right_skin_accel_m_s2"), 0.0);
+    EXPECT_EQ(o.num_tactile, 0);
+  }
+  // a band-pass above the Nyquist frequency of the view's time step fails at reset, naming both
+  Instance fast(lib.descriptor, ParamSet(*lib.descriptor, {{"accel_high_cut_Hz", 600.0}}));
+  ASSERT_TRUE(fast.handle) << fast.error.message;
+  EXPECT_EQ(lib.descriptor->reset(fast.handle, &pad.view, &fast.error), HAPTEX_ERROR);
+  EXPECT_NE(std::string(fast.error.message).find("accel_high_cut_Hz"), std::string::npos) << fast.error.message;
+  EXPECT_NE(std::string(fast.error.message).find("Nyquist"), std::string::npos) << fast.error.message;
+  // an inverted band and a patch off the grid fail at creation
+  for (const auto& bad : std::vector<std::map<std::string, double>>{
+           {{"accel_low_cut_Hz", 100.0}, {"accel_high_cut_Hz", 50.0}}, {{"stress_rate_u_m", 0.05}}}) {
+    Instance broken(lib.descriptor, ParamSet(*lib.descriptor, bad));
+    EXPECT_EQ(broken.handle, nullptr);
+    EXPECT_NE(std::string(broken.error.message).find(bad.begin()->first), std::string::npos) << broken.error.message;
+  }
 }
 
 }  // namespace

@@ -1,0 +1,1 @@
+haptex_add_plugin(dynamic_sensors SOURCES dynamic_sensors.cc)
