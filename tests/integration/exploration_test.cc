@@ -230,6 +230,41 @@ TEST(Exploration, RidgeIsCrossedByHoppingThenTheWorkspaceEndsTheRun) {
   EXPECT_LE(om["as_estimated"]["features"]["detected"].get<int>(), 2);
 }
 
+// The dynamic skin sensors (haptex.sensor.dynamic, a stress-rate film and a skin accelerometer
+// at each pad's centre) on the ridge run, 12 s: they are last in the sensor list and read only,
+// so every column ball_ridge.yaml writes is the same, bit for bit; and the round right pad's
+// accelerometer reads more while its contact is within 5 mm of the ridge than elsewhere on the
+// ball (measured: 0.65 against 0.25 m/s² RMS, over 326 and 563 sliding ticks).
+TEST(Exploration, DynamicSensorsChangeNothingElseAndTheRightPadsAccelerometerReadsTheRidge) {
+  const TrialRun plain("paper/ball_ridge.yaml", "--no-report --set duration_s=12", "ridge_plain");
+  const TrialRun dynamic("paper/ball_ridge_dynamic.yaml", "--no-report --set duration_s=12", "ridge_dynamic");
+  ASSERT_EQ(plain.result.exit_code, 0) << plain.result.output;
+  ASSERT_EQ(dynamic.result.exit_code, 0) << dynamic.result.output;
+  const Table a = read_csv(plain.dir + "/timeseries.csv"), b = read_csv(dynamic.dir + "/timeseries.csv");
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  size_t dynamic_columns = 0;
+  for (const std::string& c : b.columns) dynamic_columns += c.find("_skin_accel_") != std::string::npos ? 1 : 0;
+  EXPECT_EQ(dynamic_columns, 4u);  // measured and true, per finger
+  for (const std::string& c : a.columns) {
+    const std::vector<double> x = a.column(c), y = b.column(c);
+    for (size_t i = 0; i < x.size(); ++i)
+      if (!(x[i] == y[i] || (std::isnan(x[i]) && std::isnan(y[i])))) {
+        ADD_FAILURE() << c << " differs at row " << i << ": " << x[i] << " vs " << y[i];
+        break;
+      }
+  }
+  const nlohmann::json summary = dynamic.summary();
+  const nlohmann::json& d = summary["dynamic_sensors"];
+  ASSERT_TRUE(d.contains("right")) << d.dump(1);
+  const nlohmann::json& right = d["right"];
+  ASSERT_GT(right["ticks_near_features"].get<long>(), 100) << right.dump(1);
+  ASSERT_GT(right["ticks_elsewhere"].get<long>(), 100) << right.dump(1);
+  EXPECT_GT(right["skin_accel_rms_near_features_m_s2"].get<double>(),
+            1.5 * right["skin_accel_rms_elsewhere_m_s2"].get<double>())
+      << right.dump(1);
+  EXPECT_FALSE(plain.summary().contains("dynamic_sensors"));
+}
+
 // The radius estimate's spread over seeds against the SCIENCE.md §2.4 limit the estimator
 // predicts for the samples, arc and noise model it used. Only the tactile noise differs between
 // seeds (the controller does not read the arrays, so the physics is the same), and the noise

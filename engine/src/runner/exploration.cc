@@ -12,6 +12,7 @@
 #include "runner/output_files.h"
 #include "runner/run_stats.h"
 #include "runner/sensor_set.h"
+#include "runner/dynamic_sensor_stats.h"
 #include "runner/slip_truth.h"
 #include "runner/tactile_scoring.h"
 #include "runner/stick_slip_monitor.h"
@@ -772,6 +773,14 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
     break;
   }
   std::vector<double> sensor_values(sensors.channel_columns().size(), 0.0);
+  // the dynamic skin sensors near features and elsewhere (summary.json "dynamic_sensors")
+  DynamicSensorStats dynamic_stats = [&] {
+    std::vector<std::string> names;
+    for (const PluginChoice& s : config.sensors) names.push_back(s.name);
+    std::vector<double> features_m;
+    for (const TrueFeature& feature : coverage.contour().features) features_m.push_back(feature.arc_length_m);
+    return DynamicSensorStats(names, sensors.channel_columns(), std::move(features_m), coverage.perimeter_m());
+  }();
   const bool stick_slip_from_sensor = measured_tangential_channel[0] >= 0 || measured_tangential_channel[1] >= 0;
   const size_t first_sharpness_column = columns.size();
   if (tactile_sensor >= 0)
@@ -1235,6 +1244,12 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
         slip_truth.unwatch(f);
         continue;
       }
+      if (dynamic_stats.active()) {
+        sensors.channel_values(sensor_values.data());
+        dynamic_stats.add(f, sensor_values.data(),
+                          after.tip_touch[f] ? coverage.arc_length_at(after.p_WC_tip[f], view.X_WO)
+                                             : std::numeric_limits<double>::quiet_NaN());
+      }
       double tangential_N = after.tip_tangential_N[f], normal_N = after.tip_normal_N[f];
       const int t_ch = measured_tangential_channel[static_cast<size_t>(f)], n_ch = measured_normal_channel[static_cast<size_t>(f)];
       if (t_ch >= 0 && n_ch >= 0) {
@@ -1441,6 +1456,7 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
                                            "reported only in trains (another drop within 0.25 s; isolated drops are counted, "
                                            "not reported); each is a stick_slip line in events.jsonl"}};
   summary["stick_slip_truth"] = slip_truth.summary();
+  if (dynamic_stats.active()) summary["dynamic_sensors"] = dynamic_stats.summary();
   if (tactile_sensor >= 0)
     summary["tactile_localisation"] = {{"left", tactile_score[0].json()}, {"right", tactile_score[1].json()},
                                        {"note", "image centroid vs the exact contact on the pad (across the pad), over the "

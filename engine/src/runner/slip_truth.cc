@@ -15,15 +15,19 @@ SlipTruth::SlipTruth(const SlipTruthConfig& config, std::vector<double> feature_
   }
 }
 
-double SlipTruth::feature_distance_m(double s) const {
-  if (features_m_.empty() || !std::isfinite(s)) return std::numeric_limits<double>::quiet_NaN();
+double distance_to_nearest_feature_m(double s, const std::vector<double>& feature_arc_lengths_m, double perimeter_m) {
+  if (feature_arc_lengths_m.empty() || !std::isfinite(s)) return std::numeric_limits<double>::quiet_NaN();
   double best = std::numeric_limits<double>::infinity();
-  for (const double s_f : features_m_) {
+  for (const double s_f : feature_arc_lengths_m) {
     double d = std::abs(s - s_f);
-    if (perimeter_m_ > 0) d = std::min(d, perimeter_m_ - std::fmod(d, perimeter_m_));  // closed contour
+    if (perimeter_m > 0) d = std::min(d, perimeter_m - std::fmod(d, perimeter_m));  // closed contour
     best = std::min(best, d);
   }
   return best;
+}
+
+double SlipTruth::feature_distance_m(double s) const {
+  return distance_to_nearest_feature_m(s, features_m_, perimeter_m_);
 }
 
 bool SlipTruth::update(double time_s, int finger, bool tracked, bool slipping, long transitions) {

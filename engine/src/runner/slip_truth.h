@@ -29,6 +29,10 @@
 
 namespace haptex {
 
+// Distance (m) along a closed contour of length perimeter_m from arc length s to the nearest of
+// the features at feature_arc_lengths_m; NaN when there are none or s is not finite.
+double distance_to_nearest_feature_m(double s, const std::vector<double>& feature_arc_lengths_m, double perimeter_m);
+
 struct SlipTruthConfig {
   double max_stick_s = 0.2;       // a shorter stick between two slips makes a stick-slip onset
   double min_stick_s = 0.002;     // a shorter one does not end the slip (the discrete model's
