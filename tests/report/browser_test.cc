@@ -164,10 +164,12 @@ TEST_F(BrowserTest, AnEllipseModelIsDrawnAsItsOutline) {
 
 // The ridge run's stick-slip, as Fig. 4 marks it on the force trace: every detected event and
 // every true slip onset of events.jsonl is drawn on the tangential-force plot (the self-test
-// counts them against the data), and the events table explains the true ones.
+// counts them against the data), and the events table explains the true ones. The run is
+// ball_ridge_dynamic.yaml (the same physics, with the dynamic skin sensors), so the page also
+// plots their stress rate and skin acceleration.
 TEST_F(BrowserTest, StickSlipIsMarkedOnTheTangentialForcePlot) {
   const std::string run = dir_ + "/run";
-  const test::CommandResult r = run_command(quote(kHaptex) + " run " + quote(kSource + "/experiments/paper/ball_ridge.yaml") +
+  const test::CommandResult r = run_command(quote(kHaptex) + " run " + quote(kSource + "/experiments/paper/ball_ridge_dynamic.yaml") +
                                             " --set duration_s=7 --out " + quote(run));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   size_t detected = 0, onsets = 0;
@@ -184,6 +186,8 @@ TEST_F(BrowserTest, StickSlipIsMarkedOnTheTangentialForcePlot) {
   EXPECT_EQ(count(page.dom, "class=\"mark-detected\""), detected);
   EXPECT_EQ(count(page.dom, "class=\"mark-true\""), onsets);
   EXPECT_NE(page.dom.find("broke loose (world friction state, ground truth)"), std::string::npos);
+  EXPECT_NE(page.dom.find("id=\"plot-stress_rate\""), std::string::npos);
+  EXPECT_NE(page.dom.find("id=\"plot-skin_accel\""), std::string::npos);
   screenshot(run + "/report.html", kShots + "/ridge_report.png");
 }
 

@@ -177,7 +177,8 @@ bool wanted_column(const std::string& c) {
     }
   }
   if (c.rfind("sensor", 0) == 0) {
-    for (const char* s : {"_tactile_centroid_u_m", "_tactile_true_contact_u_m", "_force_normal_N"})
+    for (const char* s : {"_tactile_centroid_u_m", "_tactile_true_contact_u_m", "_force_normal_N", "_stress_rate_Pa_s",
+                          "_stress_rate_true_Pa_s", "_skin_accel_m_s2", "_skin_accel_true_m_s2"})
       if (c.size() > std::strlen(s) && c.compare(c.size() - std::strlen(s), std::string::npos, s) == 0) return true;
   }
   return false;
@@ -692,6 +693,28 @@ json plots_json(const Inputs& in, size_t buckets) {
         if (ts.has(base + "true_contact_u_m"))
           p["series"].push_back(series_json(std::string(kFingerNames[f]) + " true", t,
                                             scaled(ts.at(base + "true_contact_u_m"), 1e3), buckets, f, "dashed"));
+      }
+    add(std::move(p));
+  }
+  // the dynamic skin sensors (haptex.sensor.dynamic), when the run has them: measured (light)
+  // and noise-free, per finger
+  const std::array<std::array<const char*, 4>, 2> dynamic_plots{{
+      {"stress_rate", "Stress rate (dynamic sensor, PVDF film)", "stress rate [kPa/s]", "_stress_rate_"},
+      {"skin_accel", "Skin acceleration (dynamic sensor)", "acceleration [m/s²]", "_skin_accel_"}}};
+  for (const auto& [id, title, ylabel, stem] : dynamic_plots) {
+    json p = {{"id", id}, {"title", title}, {"ylabel", ylabel}, {"series", json::array()}, {"hlines", json::array()}};
+    const bool rate = std::strcmp(id, "stress_rate") == 0;
+    const std::string unit = rate ? "Pa_s" : "m_s2";
+    const double k = rate ? 1e-3 : 1.0;
+    for (int s = 0; s < 8; ++s)
+      for (int f = 0; f < 2; ++f) {
+        const std::string base = "sensor" + std::to_string(s) + "_" + kFingerNames[f] + stem;
+        if (ts.has(base + unit))
+          p["series"].push_back(series_json(std::string(kFingerNames[f]) + " measured", t, scaled(ts.at(base + unit), k),
+                                            buckets, f, "light"));
+        if (ts.has(base + "true_" + unit))
+          p["series"].push_back(series_json(std::string(kFingerNames[f]) + " noise-free", t,
+                                            scaled(ts.at(base + "true_" + unit), k), buckets, f));
       }
     add(std::move(p));
   }
