@@ -16,6 +16,7 @@
 #ifndef HAPTEX_PAD_CONTACT_HPP
 #define HAPTEX_PAD_CONTACT_HPP
 
+#include <haptex/plugin.hpp>
 #include <haptex/plugin_abi.h>
 #include <haptex/tactile_model.hpp>
 
@@ -83,8 +84,8 @@ class PadContact {
     int num_seeds = 0;
     for (int i = 0; i < view.num_contacts && i < HAPTEX_MAX_CONTACTS; ++i) {
       const haptex_contact& k = view.contacts[i];
-      const bool a_is_tip = is_distal_link_of(k.body_a, f) && k.body_b.kind == HAPTEX_BODY_OBJECT;
-      const bool b_is_tip = is_distal_link_of(k.body_b, f) && k.body_a.kind == HAPTEX_BODY_OBJECT;
+      const bool a_is_tip = plugin::is_distal_link_of(k.body_a, f) && k.body_b.kind == HAPTEX_BODY_OBJECT;
+      const bool b_is_tip = plugin::is_distal_link_of(k.body_b, f) && k.body_a.kind == HAPTEX_BODY_OBJECT;
       if (!a_is_tip && !b_is_tip) continue;
       const haptex_vec2 p_W = a_is_tip ? k.p_W_on_a : k.p_W_on_b;
       const double dx = p_W.x - X_WT.x_m, dy = p_W.y - X_WT.y_m;
@@ -137,10 +138,6 @@ class PadContact {
   }
 
  private:
-  static bool is_distal_link_of(const haptex_body_ref& b, int finger) {
-    return b.kind == HAPTEX_BODY_FINGER_LINK && b.finger == finger && b.link == HAPTEX_JOINTS_PER_FINGER - 1;
-  }
-
   // Whether a point (x_T, y_T) of the distal link lies on the pad's surface (within tolerance).
   // half_arc_rad: asin(min(1, half width / radius)) of a round pad.
   // u_m: the point's u on the pad (PadRays::u_of_point_T; for a round pad the arc length R·φ, which

@@ -25,6 +25,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <array>
 #include <exception>
 #include <limits>
 #include <stdexcept>
@@ -76,6 +77,27 @@ constexpr haptex_param_decl string_param(const char* name, const char* def,
                                          const char* description) {
   return haptex_param_decl{name, HAPTEX_PARAM_STRING, 0, 0.0, def, -kUnbounded, kUnbounded, "",
                            description};
+}
+
+// The `fingers` parameter of a sensor ("both", "left" or "right") as which fingertips carry it,
+// indexed by haptex_finger_id. @throws std::invalid_argument naming the value and what is allowed.
+inline std::array<bool, HAPTEX_NUM_FINGERS> fingers_from_param(const std::string& fingers) {
+  if (fingers == "both") return {true, true};
+  if (fingers == "left") return {true, false};
+  if (fingers == "right") return {false, true};
+  throw std::invalid_argument("fingers = '" + fingers + "'; violated constraint fingers in {both, left, right}");
+}
+
+// Appends a published channel (value NaN until the plugin writes it). @pre count < HAPTEX_MAX_CHANNELS.
+inline void add_channel(haptex_channels& channels, const char* name) {
+  channels.names[channels.count] = name;
+  channels.values[channels.count] = std::numeric_limits<double>::quiet_NaN();
+  ++channels.count;
+}
+
+// Whether a body is finger `finger`'s distal link (the one that carries the fingertip pad).
+inline bool is_distal_link_of(const haptex_body_ref& body, int finger) {
+  return body.kind == HAPTEX_BODY_FINGER_LINK && body.finger == finger && body.link == HAPTEX_JOINTS_PER_FINGER - 1;
 }
 
 // Base class of a plugin of one kind: `Input`/`Output` are the C structs the host passes to step

@@ -33,9 +33,7 @@ constexpr const char* kChannelNames[HAPTEX_NUM_FINGERS][kChannelsPerFinger] = {
     {"right_stress_rate_Pa_s", "right_stress_rate_true_Pa_s", "right_skin_stress_true_Pa", "right_skin_accel_m_s2",
      "right_skin_accel_true_m_s2", "right_skin_compression_true_m"}};
 
-bool is_distal_link_of(const haptex_body_ref& b, int finger) {
-  return b.kind == HAPTEX_BODY_FINGER_LINK && b.finger == finger && b.link == HAPTEX_JOINTS_PER_FINGER - 1;
-}
+using haptex::plugin::is_distal_link_of;
 
 // A square patch of the skin (side size_m, centred at (u_m, v_m) in the array frame A), as the
 // sub-grid cells whose centres lie in it.
@@ -57,16 +55,7 @@ class DynamicSensors : public haptex::plugin::Sensor {
         high_cut_Hz_(p.number("accel_high_cut_Hz")),
         accel_noise_m_s2_(p.number("accel_noise_m_s2")),
         release_mass_kg_(p.number("release_mass_kg")) {
-    const std::string fingers = p.string("fingers");
-    if (fingers == "both") {
-      enabled_ = {true, true};
-    } else if (fingers == "left") {
-      enabled_ = {true, false};
-    } else if (fingers == "right") {
-      enabled_ = {false, true};
-    } else {
-      throw std::invalid_argument("fingers = '" + fingers + "'; violated constraint fingers in {both, left, right}");
-    }
+    enabled_ = haptex::plugin::fingers_from_param(p.string("fingers"));
     if (!(low_cut_Hz_ < high_cut_Hz_))
       throw std::invalid_argument("accel_low_cut_Hz = " + std::to_string(low_cut_Hz_) + ", accel_high_cut_Hz = " +
                                   std::to_string(high_cut_Hz_) +
@@ -74,11 +63,7 @@ class DynamicSensors : public haptex::plugin::Sensor {
     for (int f = 0; f < HAPTEX_NUM_FINGERS; ++f) {
       if (!enabled_[static_cast<size_t>(f)]) continue;
       tips_[static_cast<size_t>(f)] = std::make_unique<Tip>(config_, pad_half_depth_m_);
-      for (int k = 0; k < kChannelsPerFinger; ++k) {
-        channels_.names[channels_.count] = kChannelNames[f][k];
-        channels_.values[channels_.count] = kNaN;
-        ++channels_.count;
-      }
+      for (const char* name : kChannelNames[f]) haptex::plugin::add_channel(channels_, name);
     }
     // the patches' cells and the film's patch-averaged stress kernel, on the first tip's grid
     // (both tips have the same one)

@@ -28,9 +28,7 @@ constexpr const char* kChannelNames[HAPTEX_NUM_FINGERS][kChannelsPerFinger] = {
      "right_force_y_true_N", "right_moment_Nm", "right_moment_true_Nm", "right_contact_u_m",
      "right_contact_u_true_m"}};
 
-bool is_distal_link_of(const haptex_body_ref& b, int finger) {
-  return b.kind == HAPTEX_BODY_FINGER_LINK && b.finger == finger && b.link == HAPTEX_JOINTS_PER_FINGER - 1;
-}
+using haptex::plugin::is_distal_link_of;
 
 // The tip's known surface in the tip frame T (origin at the pad centre, x the outward normal).
 struct TipShape {
@@ -76,23 +74,10 @@ class FingertipForceSensor : public haptex::plugin::Sensor {
         moment_noise_Nm_(p.number("moment_noise_Nm")),
         bandwidth_Hz_(p.number("bandwidth_Hz")),
         min_contact_force_N_(p.number("min_contact_force_N")) {
-    const std::string fingers = p.string("fingers");
-    if (fingers == "both") {
-      enabled_ = {true, true};
-    } else if (fingers == "left") {
-      enabled_ = {true, false};
-    } else if (fingers == "right") {
-      enabled_ = {false, true};
-    } else {
-      throw std::invalid_argument("fingers = '" + fingers + "'; violated constraint fingers in {both, left, right}");
-    }
+    enabled_ = haptex::plugin::fingers_from_param(p.string("fingers"));
     for (int f = 0; f < HAPTEX_NUM_FINGERS; ++f) {
       if (!enabled_[static_cast<size_t>(f)]) continue;
-      for (int k = 0; k < kChannelsPerFinger; ++k) {
-        channels_.names[channels_.count] = kChannelNames[f][k];
-        channels_.values[channels_.count] = kNaN;
-        ++channels_.count;
-      }
+      for (const char* name : kChannelNames[f]) haptex::plugin::add_channel(channels_, name);
     }
   }
 

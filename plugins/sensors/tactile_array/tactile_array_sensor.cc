@@ -40,16 +40,7 @@ class TactileArraySensor : public haptex::plugin::Sensor {
  public:
   explicit TactileArraySensor(const haptex::plugin::Params& p)
       : config_(make_config(p)), pad_half_depth_m_(p.number("pad_half_depth_m")), peak_fit_(p.boolean("peak_fit")) {
-    const std::string fingers = p.string("fingers");
-    if (fingers == "both") {
-      enabled_ = {true, true};
-    } else if (fingers == "left") {
-      enabled_ = {true, false};
-    } else if (fingers == "right") {
-      enabled_ = {false, true};
-    } else {
-      throw std::invalid_argument("fingers = '" + fingers + "'; violated constraint fingers in {both, left, right}");
-    }
+    enabled_ = haptex::plugin::fingers_from_param(p.string("fingers"));
     if (config_.rows * config_.cols > HAPTEX_MAX_TACTILE_ELEMENTS)
       throw std::invalid_argument("rows * cols = " + std::to_string(config_.rows * config_.cols) +
                                   "; violated constraint rows * cols <= " +
@@ -59,11 +50,7 @@ class TactileArraySensor : public haptex::plugin::Sensor {
     for (int f = 0; f < HAPTEX_NUM_FINGERS; ++f) {
       if (!enabled_[static_cast<size_t>(f)]) continue;
       tips_[static_cast<size_t>(f)] = std::make_unique<Tip>(config_, pad_half_depth_m_);
-      for (int k = 0; k < kChannelsPerFinger; ++k) {
-        channels_.names[channels_.count] = kChannelNames[f][k];
-        channels_.values[channels_.count] = kNaN;
-        ++channels_.count;
-      }
+      for (const char* name : kChannelNames[f]) haptex::plugin::add_channel(channels_, name);
     }
   }
 
