@@ -16,7 +16,8 @@
 //                                (T(N) − T(1)) / (N − 1), which removes set-up and summary.
 //   TactileSensor/...            the tactile plugin alone (both fingertips), both sensors, the
 //                                force plugin alone, and both with their tactile.npy records
-//                                written, on a held-ball view (the same work per sensor in each).
+//                                written, on a held-ball view (the same work per sensor in each);
+//                                and the dynamic skin sensors alone (haptex.sensor.dynamic).
 //   TimeseriesRow                one timeseries.csv row of the hold trial's width.
 //   ArcFit50                     one 50-point arc fit (engine/src/estimation).
 //   GraspMargin                  one friction margin as the exploration computes it (cold).
@@ -207,6 +208,13 @@ void BM_TactileSensor(benchmark::State& state, int which, bool log) {
   ExperimentConfig c = setup().hold;
   if (which == 0) c.sensors.resize(1);
   if (which == 2) c.sensors.erase(c.sensors.begin());
+  if (which == 3) {  // the dynamic skin sensors alone (not part of the 0.25 R target)
+    c.sensors.clear();
+    PluginChoice dynamic;
+    dynamic.name = "haptex.sensor.dynamic";
+    dynamic.key_path = "sensors[0]";
+    c.sensors.push_back(dynamic);
+  }
   Rng rng(c.seed);
   SensorSet sensors(c, *setup().registry, rng);
   if (log) {
@@ -448,6 +456,7 @@ void print_table(const CollectingReporter& rep) {
   const double sensors_s = rep.median_s("BM_TactileSensor/tactile+force");
   const double sensors_log_s = rep.median_s("BM_TactileSensor/tactile+force+log");
   const double force_s = rep.median_s("BM_TactileSensor/force");
+  const double dynamic_s = rep.median_s("BM_TactileSensor/dynamic");
   const double row_s = rep.median_s("BM_TimeseriesRow");
   const double margin_s = rep.median_s("BM_GraspMargin");
   const double margin_warm_s = rep.median_s("BM_GraspMarginWarm");
@@ -489,6 +498,8 @@ void print_table(const CollectingReporter& rep) {
               sensors_s / raw_tuned_s);
   std::printf("%-58s %9.2f us %8.2f R\n", "  + writing their 2 tactile.npy records (2.2 kB)", us(sensors_log_s - sensors_s),
               (sensors_log_s - sensors_s) / raw_tuned_s);
+  std::printf("%-58s %9.2f us %8.2f R\n", "dynamic skin sensors alone (both fingertips, one tick)", us(dynamic_s),
+              dynamic_s / raw_tuned_s);
   std::printf("%-58s %9.2f us %8.2f R\n", "one timeseries.csv row (75 numbers)", us(row_s), row_s / raw_tuned_s);
   std::printf("%-58s %9.2f us %8.2f R\n", "one grasp friction margin (exploration: 3 per tick)", us(margin_s),
               margin_s / raw_tuned_s);
@@ -569,6 +580,7 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("BM_TactileSensor/tactile", BM_TactileSensor, 0, false)->Unit(kMicrosecond);
   benchmark::RegisterBenchmark("BM_TactileSensor/tactile+force", BM_TactileSensor, 1, false)->Unit(kMicrosecond);
   benchmark::RegisterBenchmark("BM_TactileSensor/force", BM_TactileSensor, 2, false)->Unit(kMicrosecond);
+  benchmark::RegisterBenchmark("BM_TactileSensor/dynamic", BM_TactileSensor, 3, false)->Unit(kMicrosecond);
   // bounded iterations: every call appends 2.2 kB to tactile.npy
   benchmark::RegisterBenchmark("BM_TactileSensor/tactile+force+log", BM_TactileSensor, 1, true)
       ->Iterations(5000)

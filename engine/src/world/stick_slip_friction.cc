@@ -13,11 +13,43 @@ namespace {
 // Bullet's own combination (btManifoldResult::calculateCombinedFriction): product, clamped to ±10.
 double combine(double a, double b) { return std::clamp(a * b, -10.0, 10.0); }
 
+// World axes and pivots of multibody joints, computed once per solve: every contact point on a
+// link needs those of its whole chain, and each localDirToWorld / localPosToWorld walks the chain
+// again. The same calls as without the cache, so the same values.
+class JointFrames {
+ public:
+  void clear() { count_ = 0; }
+  // (axis, pivot) of joint j of mb in world.
+  void get(const btMultiBody* mb, int j, btVector3& axis, btVector3& pivot) {
+    for (int i = 0; i < count_; ++i)
+      if (entries_[i].mb == mb && entries_[i].joint == j) {
+        axis = entries_[i].axis;
+        pivot = entries_[i].pivot;
+        return;
+      }
+    const btMultibodyLink& link = mb->getLink(j);
+    axis = link.m_jointType == btMultibodyLink::ePrismatic ? mb->localDirToWorld(j, link.getAxisBottom(0))
+                                                           : mb->localDirToWorld(j, link.getAxisTop(0));
+    pivot = mb->localPosToWorld(j, -link.m_dVector);
+    if (count_ < kMaxEntries) entries_[count_++] = Entry{mb, j, axis, pivot};
+  }
+
+ private:
+  struct Entry {
+    const btMultiBody* mb = nullptr;
+    int joint = -1;
+    btVector3 axis, pivot;
+  };
+  static constexpr int kMaxEntries = 16;  // two fingers of three joints fit with room to spare
+  Entry entries_[kMaxEntries];
+  int count_ = 0;
+};
+
 // Velocity (world frame) of the material point of `co` at world point p: a rigid body's
 // v + ω × r, a multibody link's sum over its chain of revolute joint rates q̇_j · a_j × (p − o_j)
 // (a_j the joint axis, o_j the pivot, both in world) plus the base motion; 0 for anything else
 // (static bodies).
-btVector3 velocity_at(const btCollisionObject* co, const btVector3& p) {
+btVector3 velocity_at(const btCollisionObject* co, const btVector3& p, JointFrames& frames) {
   if (const btRigidBody* rb = btRigidBody::upcast(co)) {
     return rb->getVelocityInLocalPoint(p - rb->getCenterOfMassPosition());
   }
@@ -28,11 +60,13 @@ btVector3 velocity_at(const btCollisionObject* co, const btVector3& p) {
       const btMultibodyLink& link = mb->getLink(j);
       const double qd = mb->getJointVel(j);
       if (link.m_jointType == btMultibodyLink::eRevolute) {
-        const btVector3 axis = mb->localDirToWorld(j, link.getAxisTop(0));
-        const btVector3 pivot = mb->localPosToWorld(j, -link.m_dVector);
+        btVector3 axis, pivot;
+        frames.get(mb, j, axis, pivot);
         v += qd * axis.cross(p - pivot);
       } else if (link.m_jointType == btMultibodyLink::ePrismatic) {
-        v += qd * mb->localDirToWorld(j, link.getAxisBottom(0));
+        btVector3 axis, pivot;
+        frames.get(mb, j, axis, pivot);
+        v += qd * axis;
       }
     }
     return v;
@@ -72,6 +106,7 @@ void StickSlipFriction::before_solve(btDispatcher& dispatcher) {
   }
 
   // 1. what the last solve left in each pair's points, and the relative speed now
+  JointFrames frames;
   const int nm = dispatcher.getNumManifolds();
   for (int i = 0; i < nm; ++i) {
     const btPersistentManifold* man = dispatcher.getManifoldByIndexInternal(i);
@@ -111,7 +146,7 @@ void StickSlipFriction::before_solve(btDispatcher& dispatcher) {
       const double len = std::hypot(nw.x(), nw.y());
       if (len > 0.0) {
         const btVector3 p = 0.5 * (pt.getPositionWorldOnA() + pt.getPositionWorldOnB());
-        const btVector3 v = velocity_at(a, p) - velocity_at(b, p);
+        const btVector3 v = velocity_at(a, p, frames) - velocity_at(b, p, frames);
         s.speed_sum += (-v.x() * nw.y() + v.y() * nw.x()) / len;  // along t = z × n
       }
       s.normal_impulse += std::max(0.0, static_cast<double>(pt.getAppliedImpulse()));
