@@ -26,7 +26,7 @@
 extern "C" {
 #endif
 
-#define HAPTEX_PLUGIN_ABI_VERSION 7u
+#define HAPTEX_PLUGIN_ABI_VERSION 8u
 #define HAPTEX_PLUGIN_ENTRY_SYMBOL "haptex_plugin_entry"
 
 #define HAPTEX_NUM_FINGERS 2
@@ -412,6 +412,9 @@ typedef struct haptex_estimator_sample {
                                 (a pad bridging a concave place touches at two points) */
   double force_transient_N;  /* largest tick-to-tick change of the tangential force since the
                                 previous sample of this finger (slips, edges); NaN: unknown */
+  double skin_accel_m_s2;    /* largest |skin acceleration| the pad's dynamic skin sensor
+                                (haptex.sensor.dynamic) measured since the previous sample of this
+                                finger (edges passing under it, slips); NaN: no such sensor */
   double position_sigma_m;   /* the host's noise model of this sample's p_OC (1σ) ... */
   double normal_sigma_rad;   /* ... and of its normal's angle (1σ); they depend on the sensing
                                 (tactile or contact point, flat or round pad) */

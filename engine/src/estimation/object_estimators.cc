@@ -46,6 +46,36 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+// Dynamic evidence of one observation against its finger's typical values (medians): a force
+// transient above max(0.05 N, 3 × typical), or a skin-acceleration burst above
+// max(0.05 m/s², 3 × typical) when the pad has a dynamic skin sensor.
+struct DynamicBackground {
+  double force_transient_N = kNaN;
+  double skin_accel_m_s2 = kNaN;
+};
+// Each finger's typical tactile sharpness and dynamic signals over all observations: the
+// background the evidence of one place stands out of.
+void typical_per_finger(const std::vector<ContactObservation>& obs, double sharp[2], DynamicBackground typical[2]) {
+  for (int f = 0; f < 2; ++f) {
+    std::vector<double> a, b, c;
+    for (const ContactObservation& o : obs)
+      if ((o.finger & 1) == f) {
+        a.push_back(o.tactile_peak_fraction);
+        b.push_back(o.force_transient_N);
+        c.push_back(o.skin_accel_m_s2);
+      }
+    sharp[f] = median(a);
+    typical[f] = {median(b), median(c)};
+  }
+}
+bool dynamic_evidence(const ContactObservation& o, const DynamicBackground& typical) {
+  auto above = [](double x, double floor, double median) {
+    return std::isfinite(x) && x > std::max(floor, 3.0 * (std::isfinite(median) ? median : 0.0));
+  };
+  return above(o.force_transient_N, 0.05, typical.force_transient_N) ||
+         above(o.skin_accel_m_s2, 0.05, typical.skin_accel_m_s2);
+}
+
 // Host arc length at a path position: from the nearest path sample that has one.
 double host_s_at(const std::vector<ContactObservation>& obs, const Path& path, double path_s) {
   double best = kInf, s = kNaN;
@@ -392,17 +422,9 @@ struct Interval {
 // tactile two blobs or sharp images, force transients, bridging.
 void corroborate(const std::vector<ContactObservation>& obs, int finger, double a0, double a1,
                  DetectedFeature& fe) {
-  double sharp[2], trans[2];
-  for (int f = 0; f < 2; ++f) {
-    std::vector<double> a, b;
-    for (const ContactObservation& o : obs)
-      if ((o.finger & 1) == f) {
-        a.push_back(o.tactile_peak_fraction);
-        b.push_back(o.force_transient_N);
-      }
-    sharp[f] = median(a);
-    trans[f] = median(b);
-  }
+  double sharp[2];
+  DynamicBackground typical[2];
+  typical_per_finger(obs, sharp, typical);
   // a pivot: consecutive samples of one finger where the normal turns by > 10° while the contact
   // moves < 0.5 mm (a fingertip rolling over a corner)
   const ContactObservation* pivot_start[2] = {nullptr, nullptr};
@@ -425,9 +447,7 @@ void corroborate(const std::vector<ContactObservation>& obs, int finger, double 
     }
     if (o.tactile_peaks >= 2 || (std::isfinite(sharp[f]) && o.tactile_peak_fraction > 1.25 * sharp[f]))
       fe.evidence_tactile = true;
-    if (std::isfinite(o.force_transient_N) &&
-        o.force_transient_N > std::max(0.05, 3.0 * (std::isfinite(trans[f]) ? trans[f] : 0.0)))
-      fe.evidence_dynamic = true;
+    if (dynamic_evidence(o, typical[f])) fe.evidence_dynamic = true;
     if (o.contact_spread_m > 1e-3) fe.evidence_kinematic = true;
   }
 }
@@ -588,18 +608,10 @@ std::vector<DetectedFeature> detect_features(const std::vector<ContactObservatio
     }
     return weighted_median(vw);
   };
-  // the per-finger typical tactile sharpness and force transient (the background for evidence)
-  double sharp_med[2], trans_med[2];
-  for (int f = 0; f < 2; ++f) {
-    std::vector<double> a, b;
-    for (const ContactObservation& o : obs)
-      if ((o.finger & 1) == f) {
-        a.push_back(o.tactile_peak_fraction);
-        b.push_back(o.force_transient_N);
-      }
-    sharp_med[f] = median(a);
-    trans_med[f] = median(b);
-  }
+  // the per-finger typical tactile sharpness and dynamic signals (the background for evidence)
+  double sharp_med[2];
+  DynamicBackground typical[2];
+  typical_per_finger(obs, sharp_med, typical);
   for (size_t pi = 0; pi < paths.size(); ++pi) {
     const Path& path = paths[pi];
     std::vector<const CurvaturePoint*> pts;
@@ -732,9 +744,7 @@ std::vector<DetectedFeature> detect_features(const std::vector<ContactObservatio
         if (o.tactile_peaks >= 2 || (std::isfinite(sharp_med[path.finger]) &&
                                      o.tactile_peak_fraction > 1.25 * sharp_med[path.finger]))
           fe.evidence_tactile = true;
-        if (std::isfinite(o.force_transient_N) &&
-            o.force_transient_N > std::max(0.05, 3.0 * (std::isfinite(trans_med[path.finger]) ? trans_med[path.finger] : 0.0)))
-          fe.evidence_dynamic = true;
+        if (dynamic_evidence(o, typical[path.finger])) fe.evidence_dynamic = true;
         if (o.contact_spread_m > 1e-3) fe.evidence_kinematic = true;
       }
       // a pivot: the normal turns by > 10° while the contact moves < 0.5 mm

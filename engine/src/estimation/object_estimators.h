@@ -39,6 +39,7 @@ struct ContactObservation {
   int tactile_peaks = 0;
   double contact_spread_m = 0.0;
   double force_transient_N = kNaN;
+  double skin_accel_m_s2 = kNaN;    // largest |skin acceleration| since the last sample (NaN: no sensor)
   double position_sigma_m = kNaN;   // this sample's noise model (NaN: the options' σ)
   double normal_sigma_rad = kNaN;
 };
@@ -216,7 +217,8 @@ struct FeatureOptions {
 //    height, turning);
 //  - height (the contact points' own geometry, for places a fingertip cannot follow and only
 //    touches at a corner or bridges): where the contour stands out of its running median.
-// Each is corroborated with tactile (two blobs, sharper images), dynamic (force transients) and
+// Each is corroborated with tactile (two blobs, sharper images), dynamic (force transients, or
+// skin-acceleration bursts when the pad has a dynamic skin sensor) and
 // kinematic (bridging at two points, pivots) signals nearby; sightings of one feature merge.
 std::vector<DetectedFeature> detect_features(const std::vector<ContactObservation>& obs,
                                              const std::vector<Path>& paths,

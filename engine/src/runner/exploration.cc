@@ -773,6 +773,18 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
     break;
   }
   std::vector<double> sensor_values(sensors.channel_columns().size(), 0.0);
+  // The object model's feature evidence reads the dynamic skin sensor's measured acceleration
+  // (the first haptex.sensor.dynamic, when the experiment has one).
+  std::array<int, 2> measured_skin_accel_channel{-1, -1};
+  for (size_t i = 0; i < config.sensors.size(); ++i) {
+    if (config.sensors[i].name != "haptex.sensor.dynamic") continue;
+    const std::vector<std::string>& cc = sensors.channel_columns();
+    for (int f = 0; f < 2; ++f)
+      for (size_t c = 0; c < cc.size(); ++c)
+        if (cc[c] == "sensor" + std::to_string(i) + "_" + kFingerNames[f] + "_skin_accel_m_s2")
+          measured_skin_accel_channel[static_cast<size_t>(f)] = static_cast<int>(c);
+    break;
+  }
   // the dynamic skin sensors near features and elsewhere (summary.json "dynamic_sensors")
   DynamicSensorStats dynamic_stats = [&] {
     std::vector<std::string> names;
@@ -1228,9 +1240,16 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
         for (int f = 0; f < 2; ++f)
           tactile[f] = tactile_frame_of(sensors.output(static_cast<size_t>(tactile_sensor)), f);
       object_model.record_truth_for_scoring(view.time_s, view.X_WO);  // scoring only
-      const std::string model_error = object_model.add_tick(
+      TickSample tick_sample =
           make_tick_sample(view, task, after.tip_touch, after.p_WC_tip, after.n_out_W_tip, after.f_tip_on_object_W,
-                           after.palm_touch, after.p_WC_palm, after.f_palm_on_object_W, tactile[0], tactile[1]));
+                           after.palm_touch, after.p_WC_palm, after.f_palm_on_object_W, tactile[0], tactile[1]);
+      if (measured_skin_accel_channel[0] >= 0 || measured_skin_accel_channel[1] >= 0) {
+        sensors.channel_values(sensor_values.data());
+        for (int f = 0; f < 2; ++f)
+          if (const int ch = measured_skin_accel_channel[static_cast<size_t>(f)]; ch >= 0)
+            tick_sample.fingers[static_cast<size_t>(f)].skin_accel_m_s2 = sensor_values[static_cast<size_t>(ch)];
+      }
+      const std::string model_error = object_model.add_tick(tick_sample);
       if (!model_error.empty()) {
         status = "failed";
         reason = model_error;

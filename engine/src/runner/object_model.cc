@@ -370,6 +370,7 @@ struct ObjectModelBuilder::Impl {
     uint64_t phase_index = 0;
     double last_ft = kNaN;
     double max_dft = 0.0;
+    double max_skin_accel = kNaN;  // largest |skin acceleration| since the last kept sample (NaN: no sensor)
   };
   std::array<LastKept, 2> last{};
   std::vector<haptex_estimator_sample> samples;
@@ -545,6 +546,9 @@ struct ObjectModelBuilder::Impl {
       if (std::isfinite(lk.last_ft)) lk.max_dft = std::max(lk.max_dft, std::abs(tf.tangential_N - lk.last_ft));
       lk.last_ft = tf.tangential_N;
     }
+    if (std::isfinite(tf.skin_accel_m_s2))
+      lk.max_skin_accel = std::isfinite(lk.max_skin_accel) ? std::max(lk.max_skin_accel, std::abs(tf.skin_accel_m_s2))
+                                                           : std::abs(tf.skin_accel_m_s2);
     if (!(tf.normal_N >= o.min_normal_force_N) || !finite(tf.p_WC_W) || !finite(tf.n_out_W)) return;
     // the measured contact: from the tactile centroid on the pad when there is one
     const Vec2 o_T{tf.X_WT.x_m, tf.X_WT.y_m};
@@ -609,6 +613,7 @@ struct ObjectModelBuilder::Impl {
     s.tactile_peaks = tf.has_tactile ? tf.tactile_peaks : 0;
     s.contact_spread_m = tf.contact_spread_m;
     s.force_transient_N = lk.max_dft;
+    s.skin_accel_m_s2 = lk.max_skin_accel;
     s.position_sigma_m = still ? o.position_sigma_m : std::hypot(o.position_sigma_m, o.turning_position_sigma_m);
     s.normal_sigma_rad = round ? o.normal_sigma_round_rad : o.normal_sigma_flat_rad;
     samples.push_back(s);
@@ -618,6 +623,7 @@ struct ObjectModelBuilder::Impl {
     lk.segment = seg;
     lk.phase_index = t.phase_index;
     lk.max_dft = 0.0;
+    lk.max_skin_accel = kNaN;
   }
 
   // ---- the rotation from the holding contacts' rolling kinematics (see the header)

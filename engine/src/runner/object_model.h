@@ -101,6 +101,8 @@ struct TickFinger {
   // normals differ by more than 10°: a pad bridging a concave place touches two surfaces, and the
   // sensed point (their force-weighted mean) is off the object. 0 for one contact patch.
   double contact_spread_m = 0.0;
+  // Dynamic skin sensor on this pad (optional): its measured skin acceleration this tick.
+  double skin_accel_m_s2 = std::numeric_limits<double>::quiet_NaN();
 };
 
 // One tick, after the physics step.

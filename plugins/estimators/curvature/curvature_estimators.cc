@@ -117,6 +117,7 @@ class CurvatureEstimator : public haptex::plugin::Estimator {
       o.tactile_peaks = s.tactile_peaks;
       o.contact_spread_m = s.contact_spread_m;
       o.force_transient_N = s.force_transient_N;
+      o.skin_accel_m_s2 = s.skin_accel_m_s2;
       // the plugin's own noise model, when set, overrides the host's
       o.position_sigma_m = position_sigma_m_ > 0 ? position_sigma_m_ : s.position_sigma_m;
       o.normal_sigma_rad = normal_sigma_rad_ > 0 ? normal_sigma_rad_ : s.normal_sigma_rad;

@@ -237,6 +237,29 @@ TEST(Features, TheRidgeIsFoundWithItsHeightAndWidth) {
   }
 }
 
+// Dynamic evidence from a dynamic skin sensor: a burst of skin acceleration (SCIENCE §4.6) while
+// the pad passes the ridge corroborates it; the same background everywhere, or bursts far from
+// it (40 mm away: beyond the ±0.2 s of samples a sighting looks at, 50° of this sampling), do
+// not. (No force transients here: they are NaN, as without a force history.)
+TEST(Features, ASkinAccelerationBurstAtTheRidgeIsDynamicEvidence) {
+  const RidgeBall ball;
+  const Vec2 top = ball.top_centre();
+  for (const int burst_at : {0, 1, 2}) {  // 0: none, 1: within 2 mm of the ridge's top, 2: 40 mm away
+    std::vector<ContactObservation> obs = ridge_observations(ball, 20e-6, 7);
+    for (ContactObservation& o : obs) {
+      const double d = std::hypot(o.p_O.x - top.x, o.p_O.y - top.y);
+      const bool burst = (burst_at == 1 && d < 2e-3) || (burst_at == 2 && std::abs(d - 40e-3) < 1e-3);
+      o.skin_accel_m_s2 = burst ? 0.5 : 0.02;
+    }
+    const std::vector<Path> paths = split_paths(obs);
+    const std::vector<CurvaturePoint> k = local_curvature(obs, paths, LocalCurvatureOptions{});
+    const std::vector<DetectedFeature> f = detect_features(obs, paths, k, FeatureOptions{});
+    ASSERT_EQ(f.size(), 1u) << burst_at;
+    EXPECT_EQ(f[0].evidence_dynamic, burst_at == 1) << burst_at;
+    EXPECT_TRUE(f[0].evidence_kinematic);  // the rest of the evidence is unchanged
+  }
+}
+
 TEST(Features, NoneOnAPlainBallOrALargeCircle) {
   for (const double R : {kR, 0.1}) {
     std::mt19937_64 rng(3);
