@@ -97,9 +97,13 @@ class ResolvedParams {
   // NUMBER: shortest round-trip text; INTEGER: digits; BOOL: true/false; STRING: as given. Each
   // reads back through resolve() to the same value.
   std::vector<std::pair<std::string, std::string>> as_text() const;
+  // Where the plugin was chosen, "file:line:col: key.path" (empty when not from a choice): the
+  // place PluginInstance::create names when the plugin refuses these values.
+  const std::string& origin() const { return origin_; }
 
  private:
   void link_values();  // points values_ at names_/strings_ (after building or copying)
+  std::string origin_;
   std::vector<std::string> names_;
   std::vector<std::string> strings_;
   std::vector<int> types_;

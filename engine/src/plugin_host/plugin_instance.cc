@@ -59,8 +59,8 @@ PluginInstance PluginInstance::create(const DiscoveredPlugin& plugin, const Reso
     failure = escaped("create");
   }
   if (!instance.instance_)
-    throw InputError("plugin '" + instance.name_ + "' (from " + plugin.library_path +
-                     ") failed in create: " + failure);
+    throw InputError((params.origin().empty() ? "" : params.origin() + ": ") + "plugin '" + instance.name_ +
+                     "' (from " + plugin.library_path + ") failed in create: " + failure);
   return instance;
 }
 

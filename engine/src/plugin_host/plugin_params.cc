@@ -51,12 +51,13 @@ std::optional<bool> parse_bool(std::string_view text) {
 }  // namespace
 
 ResolvedParams::ResolvedParams(const ResolvedParams& other)
-    : names_(other.names_), strings_(other.strings_), types_(other.types_), values_(other.values_) {
+    : origin_(other.origin_), names_(other.names_), strings_(other.strings_), types_(other.types_), values_(other.values_) {
   link_values();
 }
 
 ResolvedParams& ResolvedParams::operator=(const ResolvedParams& other) {
   if (this != &other) {
+    origin_ = other.origin_;
     names_ = other.names_;
     strings_ = other.strings_;
     types_ = other.types_;
@@ -76,6 +77,7 @@ void ResolvedParams::link_values() {
 ResolvedParams ResolvedParams::resolve(const haptex_plugin_descriptor& descriptor,
                                        const PluginChoice& choice) {
   ResolvedParams out;
+  if (!choice.key_path.empty()) out.origin_ = where(choice.location) + ": " + choice.key_path;
   const std::string plugin = descriptor.name ? descriptor.name : "?";
   const uint32_t n = descriptor.params ? descriptor.num_params : 0;
 

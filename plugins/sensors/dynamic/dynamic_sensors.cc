@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -35,6 +36,13 @@ constexpr const char* kChannelNames[HAPTEX_NUM_FINGERS][kChannelsPerFinger] = {
 
 using haptex::plugin::is_distal_link_of;
 
+// A number for a message: "0.05", "600", "0.001".
+std::string num(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", v);
+  return buffer;
+}
+
 // A square patch of the skin (side size_m, centred at (u_m, v_m) in the array frame A), as the
 // sub-grid cells whose centres lie in it.
 struct Patch {
@@ -57,8 +65,8 @@ class DynamicSensors : public haptex::plugin::Sensor {
         release_mass_kg_(p.number("release_mass_kg")) {
     enabled_ = haptex::plugin::fingers_from_param(p.string("fingers"));
     if (!(low_cut_Hz_ < high_cut_Hz_))
-      throw std::invalid_argument("accel_low_cut_Hz = " + std::to_string(low_cut_Hz_) + ", accel_high_cut_Hz = " +
-                                  std::to_string(high_cut_Hz_) +
+      throw std::invalid_argument("accel_low_cut_Hz = " + num(low_cut_Hz_) + ", accel_high_cut_Hz = " +
+                                  num(high_cut_Hz_) +
                                   "; violated constraint accel_low_cut_Hz < accel_high_cut_Hz");
     for (int f = 0; f < HAPTEX_NUM_FINGERS; ++f) {
       if (!enabled_[static_cast<size_t>(f)]) continue;
@@ -141,8 +149,8 @@ class DynamicSensors : public haptex::plugin::Sensor {
     const double extent_u = 0.5 * model.cols() * model.config().pitch_m;
     const double extent_v = 0.5 * model.rows() * model.config().pitch_m;
     if (std::abs(patch.u_m) > extent_u || std::abs(patch.v_m) > extent_v)
-      throw std::invalid_argument(std::string(what) + "_u_m, " + what + "_v_m = " + std::to_string(patch.u_m) + ", " +
-                                  std::to_string(patch.v_m) +
+      throw std::invalid_argument(std::string(what) + "_u_m, " + what + "_v_m = " + num(patch.u_m) + ", " +
+                                  num(patch.v_m) +
                                   "; violated constraint: the patch centre lies on the grid (|u| <= cols * pitch / 2, "
                                   "|v| <= rows * pitch / 2)");
     std::vector<int> cells;
@@ -175,9 +183,9 @@ class DynamicSensors : public haptex::plugin::Sensor {
     if (!(time_step_s > 0.0)) throw std::runtime_error(std::string(kPluginName) + ": the view's time step is not > 0");
     const double nyquist_Hz = 0.5 / time_step_s;
     if (!(high_cut_Hz_ < nyquist_Hz))
-      throw std::runtime_error(std::string(kPluginName) + ": accel_high_cut_Hz = " + std::to_string(high_cut_Hz_) +
-                               " is not below the Nyquist frequency " + std::to_string(nyquist_Hz) +
-                               " Hz of the time step " + std::to_string(time_step_s) +
+      throw std::runtime_error(std::string(kPluginName) + ": accel_high_cut_Hz = " + num(high_cut_Hz_) +
+                               " is not below the Nyquist frequency " + num(nyquist_Hz) +
+                               " Hz of the time step " + num(time_step_s) +
                                " s; lower it or the world's time step");
     for (auto& tip : tips_) {
       if (!tip) continue;

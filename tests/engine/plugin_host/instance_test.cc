@@ -117,7 +117,7 @@ TEST(PluginInstanceTest, CreateFailureIsAnInputErrorWithThePluginsMessage) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.exit_code(), kExitMissingInput);
     EXPECT_EQ(std::string(e.what()),
-              "plugin 'haptex.test.create_fails' (from " + kDir +
+              "exp.yaml:7:15: controller: plugin 'haptex.test.create_fails' (from " + kDir +
                   "/haptex_test_create_fails.so) failed in create: create_fails: refusing to start "
                   "on purpose");
   }
