@@ -124,6 +124,20 @@ TEST_F(BadInput, BadPluginParameterIsExit3) {
   EXPECT_NE(r.output.find("did you mean 'normal_force_N'"), std::string::npos) << r.output;
 }
 
+// A plugin that refuses its values when created (its own check, beyond the declared ranges) is
+// named with where the experiment chose it.
+TEST_F(BadInput, PluginRefusingItsValuesIsNamedWithWhereItWasChosen) {
+  const std::string path = write("x.yaml",
+                                 "seed: 1\nduration_s: 0.01\nsensors:\n  - plugin: haptex.sensor.dynamic\n"
+                                 "    params: {stress_rate_u_m: 0.05}\n");
+  const CommandResult r = run_command(kHaptex + " run " + path + " --out " + (dir_ / "run").string());
+  EXPECT_EQ(r.exit_code, 4) << r.output;
+  EXPECT_NE(r.output.find(path + ":4:13: sensors[0]: plugin 'haptex.sensor.dynamic'"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("stress_rate_u_m, stress_rate_v_m = 0.05, 0; violated constraint"), std::string::npos)
+      << r.output;
+}
+
 TEST_F(BadInput, FailingPluginStepEndsTheRunAsFailedWithItsName) {
   const std::string path = write("x.yaml", "seed: 1\nduration_s: 0.1\ncontroller:\n  plugin: haptex.test.step_throws\n");
   const CommandResult r = run_command(std::string("HAPTEX_PLUGIN_PATH=") + HAPTEX_TEST_PLUGIN_DIR +
