@@ -759,32 +759,26 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
   // The stick-slip detector reads what the hand measures: the fingertip force sensor's tangential
   // and normal force when the experiment has one (its noise and bandwidth included), else the
   // world's contact forces on the pads.
-  std::array<int, 2> measured_tangential_channel{-1, -1}, measured_normal_channel{-1, -1};
-  for (size_t i = 0; i < config.sensors.size(); ++i) {
-    if (config.sensors[i].name != "haptex.sensor.fingertip_force") continue;
-    const std::vector<std::string>& cc = sensors.channel_columns();
-    for (int f = 0; f < 2; ++f) {
-      const std::string prefix = "sensor" + std::to_string(i) + "_" + kFingerNames[f];
-      for (size_t c = 0; c < cc.size(); ++c) {
-        if (cc[c] == prefix + "_force_tangential_N") measured_tangential_channel[static_cast<size_t>(f)] = static_cast<int>(c);
-        if (cc[c] == prefix + "_force_normal_N") measured_normal_channel[static_cast<size_t>(f)] = static_cast<int>(c);
-      }
+  // (index in sensors.channel_columns() of the first `plugin` sensor's "<finger>_<name>", or -1)
+  auto channel_of = [&](const char* plugin, const std::string& name) {
+    std::array<int, 2> index{-1, -1};
+    for (size_t i = 0; i < config.sensors.size(); ++i) {
+      if (config.sensors[i].name != plugin) continue;
+      const std::vector<std::string>& cc = sensors.channel_columns();
+      for (int f = 0; f < 2; ++f)
+        for (size_t c = 0; c < cc.size(); ++c)
+          if (cc[c] == "sensor" + std::to_string(i) + "_" + kFingerNames[f] + "_" + name)
+            index[static_cast<size_t>(f)] = static_cast<int>(c);
+      break;
     }
-    break;
-  }
+    return index;
+  };
+  const std::array<int, 2> measured_tangential_channel = channel_of("haptex.sensor.fingertip_force", "force_tangential_N");
+  const std::array<int, 2> measured_normal_channel = channel_of("haptex.sensor.fingertip_force", "force_normal_N");
   std::vector<double> sensor_values(sensors.channel_columns().size(), 0.0);
   // The object model's feature evidence reads the dynamic skin sensor's measured acceleration
   // (the first haptex.sensor.dynamic, when the experiment has one).
-  std::array<int, 2> measured_skin_accel_channel{-1, -1};
-  for (size_t i = 0; i < config.sensors.size(); ++i) {
-    if (config.sensors[i].name != "haptex.sensor.dynamic") continue;
-    const std::vector<std::string>& cc = sensors.channel_columns();
-    for (int f = 0; f < 2; ++f)
-      for (size_t c = 0; c < cc.size(); ++c)
-        if (cc[c] == "sensor" + std::to_string(i) + "_" + kFingerNames[f] + "_skin_accel_m_s2")
-          measured_skin_accel_channel[static_cast<size_t>(f)] = static_cast<int>(c);
-    break;
-  }
+  const std::array<int, 2> measured_skin_accel_channel = channel_of("haptex.sensor.dynamic", "skin_accel_m_s2");
   // the dynamic skin sensors near features and elsewhere (summary.json "dynamic_sensors")
   DynamicSensorStats dynamic_stats = [&] {
     std::vector<std::string> names;
