@@ -147,9 +147,14 @@ int cmd_plugins() {
       std::string def = q.type == HAPTEX_PARAM_STRING ? std::string("\"") + (q.default_string ? q.default_string : "") + "\""
                         : q.type == HAPTEX_PARAM_BOOL ? (q.default_number != 0 ? "true" : "false")
                                                       : format_bound(q.default_number);
-      std::printf("    %-24s default %-10s range [%s, %s] %s  %s\n", q.name, def.c_str(),
-                  format_bound(q.min_value).c_str(), format_bound(q.max_value).c_str(),
-                  q.unit ? q.unit : "", q.description ? q.description : "");
+      // what it accepts: a range (with the unit) for numbers, not for text and switches
+      const std::string accepts =
+          q.type == HAPTEX_PARAM_STRING ? std::string("text")
+          : q.type == HAPTEX_PARAM_BOOL ? std::string("true or false")
+                                        : "range [" + format_bound(q.min_value) + ", " + format_bound(q.max_value) + "]" +
+                                              (q.unit && *q.unit ? std::string(" ") + q.unit : std::string());
+      std::printf("    %-24s default %-10s %s  %s\n", q.name, def.c_str(), accepts.c_str(),
+                  q.description ? q.description : "");
     }
     std::printf("\n");
   }

@@ -32,6 +32,21 @@ bool is_sweep(const std::string& path) {
   return text.rfind("axes:", 0) == 0 || text.find("\naxes:") != std::string::npos;
 }
 
+// `haptex plugins` lists every shipped plugin with what each parameter accepts: a range and its
+// unit for numbers, "text" for strings (not a range of ±inf), "true or false" for switches.
+TEST(ShippedFiles, PluginsListsEveryPluginWithWhatItsParametersAccept) {
+  const CommandResult r = run_command(kHaptex + " plugins");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* name : {"haptex.controller.explore_impedance", "haptex.sensor.tactile_array",
+                           "haptex.sensor.fingertip_force", "haptex.sensor.dynamic", "haptex.estimator.profile_fit",
+                           "haptex.planner.heuristic"})
+    EXPECT_NE(r.output.find(name), std::string::npos) << name << "\n" << r.output;
+  EXPECT_EQ(r.output.find("[-inf, inf]"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("default \"both\"     text"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("default 0.005      range [1e-05, 10] s  high-pass time constant"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("default false      true or false"), std::string::npos) << r.output;
+}
+
 TEST(ShippedFiles, EveryExperimentValidatesAndEverySweepPlans) {
   const std::vector<std::string> files = shipped_yaml_files();
   ASSERT_GE(files.size(), 20u) << "experiments/ should hold the paper's, the meshes' and the sweeps' files";
