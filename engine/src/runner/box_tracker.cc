@@ -30,6 +30,28 @@ bool prior_and_step(const BoxTrackerConfig& config, Eigen::Matrix3d JtJ, Eigen::
   return !(step.head<2>().norm() < 1e-9 && std::abs(step(2)) < 1e-9);
 }
 
+// Huber weight of a residual of size |r| (1 inside the scale, scale/|r| beyond).
+double huber_weight(double r_abs, double scale) { return r_abs <= scale ? 1.0 : scale / r_abs; }
+
+// Gauss–Newton on (centre, theta) with the weak prior: each iteration zeroes the normal
+// equations and the sum of squares, lets add(JtJ, Jtr, sum_sq) add every point's residuals at the
+// current pose, and steps; it stops early when the step vanishes (or is not finite). Returns the
+// last iteration's sum of squares.
+template <class AddResiduals>
+double gauss_newton(const BoxTrackerConfig& config, Vec2& centre, double& theta, AddResiduals&& add) {
+  const Vec2 c0 = centre;
+  const double theta0 = theta;
+  double sum_sq = 0.0;
+  for (int it = 0; it < config.iterations; ++it) {
+    Eigen::Matrix3d JtJ = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d Jtr = Eigen::Vector3d::Zero();
+    sum_sq = 0.0;
+    add(JtJ, Jtr, sum_sq);
+    if (!prior_and_step(config, JtJ, Jtr, c0, theta0, centre, theta)) break;
+  }
+  return sum_sq;
+}
+
 }  // namespace
 
 void BoxTracker::reset(Vec2 centre_W_m, double theta_W_rad) {
@@ -112,15 +134,9 @@ Vec2 BoxTracker::ellipse_point_with_normal_W(Vec2 n_W, Vec2 c_W, double theta_ra
 }
 
 bool BoxTracker::update_ellipse(const Vec2* points_W_m, const Vec2* normals_out_W, int n) {
-  const Vec2 c0 = centre_;
-  const double theta0 = theta_;
   const Vec2 h = config_.half_extents_m;
   constexpr double kDtheta_rad = 1e-6;  // central difference of the point's turn
-  double sum_sq = 0.0;
-  for (int it = 0; it < config_.iterations; ++it) {
-    Eigen::Matrix3d JtJ = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d Jtr = Eigen::Vector3d::Zero();
-    sum_sq = 0.0;
+  const double sum_sq = gauss_newton(config_, centre_, theta_, [&](Eigen::Matrix3d& JtJ, Eigen::Vector3d& Jtr, double& ss) {
     for (int i = 0; i < n; ++i) {
       // the contact is the ellipse's point whose outward normal is the contact's: both
       // components of the difference (along the normal: the distance; along the tangent: where
@@ -132,13 +148,12 @@ bool BoxTracker::update_ellipse(const Vec2* points_W_m, const Vec2* normals_out_
       Eigen::Matrix<double, 2, 3> J;
       J << -1.0, 0.0, -(qp.x - qm.x) / (2.0 * kDtheta_rad), 0.0, -1.0, -(qp.y - qm.y) / (2.0 * kDtheta_rad);
       const double d = r.norm();
-      const double w = d <= config_.huber_m ? 1.0 : config_.huber_m / d;
+      const double w = huber_weight(d, config_.huber_m);
       JtJ += w * J.transpose() * J;
       Jtr += w * J.transpose() * r;
-      sum_sq += d * d;
+      ss += d * d;
     }
-    if (!prior_and_step(config_, JtJ, Jtr, c0, theta0, centre_, theta_)) break;
-  }
+  });
   rms_m_ = std::sqrt(sum_sq / n);
   return true;
 }
@@ -147,25 +162,19 @@ bool BoxTracker::update(const Vec2* points_W_m, const Vec2* normals_out_W, int n
   n = std::min(n, kMaxPoints);
   if (n <= 0) return false;
   if (config_.shape == TrackedShape::ellipse) return update_ellipse(points_W_m, normals_out_W, n);
-  const Vec2 c0 = centre_;
-  const double theta0 = theta_;
   const Vec2 h = config_.half_extents_m;
-  double sum_sq = 0.0;
-  for (int it = 0; it < config_.iterations; ++it) {
-    Eigen::Matrix3d JtJ = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d Jtr = Eigen::Vector3d::Zero();
-    sum_sq = 0.0;
+  const double sum_sq = gauss_newton(config_, centre_, theta_, [&](Eigen::Matrix3d& JtJ, Eigen::Vector3d& Jtr, double& ss) {
     for (int i = 0; i < n; ++i) {
       const Vec2 p = points_W_m[i];
       Vec2 g{};
       const double d = signed_distance_m(p, centre_, theta_, h, &g);
-      sum_sq += d * d;
+      ss += d * d;
       // d depends on the pose through q = R(-theta) (p - c): dd/dc = -g_W; dd/dtheta = g_W . (z x (p - c))
       // with the sign of a rotation of the rectangle: turning it by +dtheta moves the point by
       // -dtheta about c in the rectangle's frame
       const double rx = p.x - centre_.x, ry = p.y - centre_.y;
       const Eigen::Vector3d J(-g.x, -g.y, -(g.x * -ry + g.y * rx));
-      const double w = std::abs(d) <= config_.huber_m ? 1.0 : config_.huber_m / std::abs(d);
+      const double w = huber_weight(std::abs(d), config_.huber_m);
       JtJ += w * J * J.transpose();
       Jtr += w * J * d;
       // the contact's tangent line supports the rectangle: n . (p - c) = support(n)
@@ -173,13 +182,12 @@ bool BoxTracker::update(const Vec2* points_W_m, const Vec2* normals_out_W, int n
       double ds_dtheta = 0.0;
       const double s = (nrm.x * rx + nrm.y * ry) - support_m(nrm, theta_, h, &ds_dtheta);
       const Eigen::Vector3d Js(-nrm.x, -nrm.y, -ds_dtheta);
-      const double ws = std::abs(s) <= config_.huber_m ? 1.0 : config_.huber_m / std::abs(s);
+      const double ws = huber_weight(std::abs(s), config_.huber_m);
       JtJ += ws * Js * Js.transpose();
       Jtr += ws * Js * s;
-      sum_sq += s * s;
+      ss += s * s;
     }
-    if (!prior_and_step(config_, JtJ, Jtr, c0, theta0, centre_, theta_)) break;
-  }
+  });
   rms_m_ = std::sqrt(sum_sq / (2 * n));
   return true;
 }
