@@ -788,6 +788,8 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
     return DynamicSensorStats(names, sensors.channel_columns(), std::move(features_m), coverage.perimeter_m());
   }();
   const bool stick_slip_from_sensor = measured_tangential_channel[0] >= 0 || measured_tangential_channel[1] >= 0;
+  const bool read_sensor_values = stick_slip_from_sensor || dynamic_stats.active() ||
+                                  measured_skin_accel_channel[0] >= 0 || measured_skin_accel_channel[1] >= 0;
   const size_t first_sharpness_column = columns.size();
   if (tactile_sensor >= 0)
     for (const char* f : kFingerNames)
@@ -1222,6 +1224,9 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
         reason = sense_error;
         break;
       }
+      // their channels, once, for what reads them below (the object model, the dynamic-sensor
+      // statistics, the stick-slip detector)
+      if (read_sensor_values) sensors.channel_values(sensor_values.data());
     }
 
     // ---- metrics of the new state
@@ -1237,12 +1242,9 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
       TickSample tick_sample =
           make_tick_sample(view, task, after.tip_touch, after.p_WC_tip, after.n_out_W_tip, after.f_tip_on_object_W,
                            after.palm_touch, after.p_WC_palm, after.f_palm_on_object_W, tactile[0], tactile[1]);
-      if (measured_skin_accel_channel[0] >= 0 || measured_skin_accel_channel[1] >= 0) {
-        sensors.channel_values(sensor_values.data());
-        for (int f = 0; f < 2; ++f)
-          if (const int ch = measured_skin_accel_channel[static_cast<size_t>(f)]; ch >= 0)
-            tick_sample.fingers[static_cast<size_t>(f)].skin_accel_m_s2 = sensor_values[static_cast<size_t>(ch)];
-      }
+      for (int f = 0; f < 2; ++f)
+        if (const int ch = measured_skin_accel_channel[static_cast<size_t>(f)]; ch >= 0)
+          tick_sample.fingers[static_cast<size_t>(f)].skin_accel_m_s2 = sensor_values[static_cast<size_t>(ch)];
       const std::string model_error = object_model.add_tick(tick_sample);
       if (!model_error.empty()) {
         status = "failed";
@@ -1258,7 +1260,6 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
         continue;
       }
       if (dynamic_stats.active()) {
-        sensors.channel_values(sensor_values.data());
         dynamic_stats.add(f, sensor_values.data(),
                           after.tip_touch[f] ? coverage.arc_length_at(after.p_WC_tip[f], view.X_WO)
                                              : std::numeric_limits<double>::quiet_NaN());
@@ -1266,7 +1267,6 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
       double tangential_N = after.tip_tangential_N[f], normal_N = after.tip_normal_N[f];
       const int t_ch = measured_tangential_channel[static_cast<size_t>(f)], n_ch = measured_normal_channel[static_cast<size_t>(f)];
       if (t_ch >= 0 && n_ch >= 0) {
-        sensors.channel_values(sensor_values.data());
         tangential_N = sensor_values[static_cast<size_t>(t_ch)];
         normal_N = sensor_values[static_cast<size_t>(n_ch)];
       }
