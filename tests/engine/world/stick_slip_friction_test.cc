@@ -6,6 +6,9 @@
 //    (2μk − μs)N (so the drop 2(μs − μk)N), the stick time 2ξ0/(kV), the slip time
 //    (π + 2 atan(kV/(ω ξ0)))/ω, and during the slip the spring force swings through
 //    μk N ± sqrt(ξ0² + (kV/ω)²);
+//  - the same block behind a damped drive (spring k and dashpot c in parallel, both pulled at V):
+//    stick-slip persists only below a critical drive speed V_c, which the slip's closed-form
+//    damped oscillation gives; above it the block breaks away once and slides on;
 //  - the hysteresis of the two coefficients on an incline with μk < tan θ < μs: a block at rest
 //    stays at rest; kicked, it keeps sliding with a = g (sin θ − μk cos θ).
 #include "world/world.h"
@@ -61,8 +64,10 @@ struct SpringRun {
   double dt_s = 0.0;
 };
 
-// N = m g with g = N / m; the spring end starts at the block after a settling time.
-SpringRun run_spring_block(double normal_N, double k_N_m, double V_m_s, double duration_s, double dt_s = 1e-3) {
+// N = m g with g = N / m; the spring end starts at the block after a settling time. c_N_s_m: a
+// dashpot beside the spring, on the block's velocity relative to the drive's.
+SpringRun run_spring_block(double normal_N, double k_N_m, double V_m_s, double duration_s, double dt_s = 1e-3,
+                           double c_N_s_m = 0.0) {
   SceneConfig s = block_on_palm(0.0, -normal_N / kMass_kg);
   s.world.time_step_s = dt_s;
   World w(s);
@@ -74,7 +79,8 @@ SpringRun run_spring_block(double normal_N, double k_N_m, double V_m_s, double d
   const long n = std::lround(duration_s / dt);
   for (long i = 0; i < n; ++i) {
     const double t = static_cast<double>(i) * dt;
-    const double force = k_N_m * (x0 + V_m_s * t - w.view().X_WO.x_m);
+    const double force =
+        k_N_m * (x0 + V_m_s * t - w.view().X_WO.x_m) + c_N_s_m * (V_m_s - w.view().V_WO.vx_m_s);
     w.set_object_force_W({force, 0.0});
     const StepReport r = w.step(test::zero_commands());
     EXPECT_TRUE(r.ok) << r.reason;
@@ -178,6 +184,74 @@ TEST(StickSlipFriction, SpringDrivenBlockHasTheAnalyticPeriodAndDrop) {
     EXPECT_LE(peak, kMuS * o.N + 1.01 * rise);
     EXPECT_NEAR(trough, (2.0 * kMuK - kMuS) * o.N, 2.0 * rise);
     EXPECT_NEAR(swing, o.swing(), 0.05 * o.swing() + rise);
+  }
+}
+
+// The damped drive's slip, in closed form. Relative to steady sliding (x = V t − μk N / k, drive
+// force μk N), the slip is the free oscillation m y'' + c y' + k y = 0. A slip starts from rest
+// when the drive force k·stretch + c V reaches μs N, so y(0) = −(ξ0 − c V)/k and y'(0) = −V; the
+// block sticks again if its velocity V + y' returns to zero, i.e. y' to −V. With a = ζω and
+// ω_d = ω sqrt(1 − ζ²): y'(t) = e^{−a t} [y'(0) cos ω_d t − (a y'(0) + ω² y(0)) / ω_d sin ω_d t].
+struct DampedDrive {
+  double N, k, zeta, m = kMass_kg;
+  double omega() const { return std::sqrt(k / m); }
+  double c() const { return 2.0 * zeta * std::sqrt(k * m); }
+  double xi0() const { return (kMuS - kMuK) * N; }
+  // Whether the block, broken away at drive speed V, sticks again within two damped periods (the
+  // velocity's first trough after the start lies within one).
+  bool resticks(double V) const {
+    const double w = omega(), a = zeta * w, wd = w * std::sqrt(1.0 - zeta * zeta);
+    const double y0 = -(xi0() - c() * V) / k, v0 = -V;
+    const double B = (a * v0 + w * w * y0) / wd;
+    const double t_end = 2.0 * 2.0 * kPi / wd;
+    constexpr int kSamples = 20000;
+    for (int i = 1; i <= kSamples; ++i) {
+      const double t = t_end * i / kSamples;
+      const double v_rel = std::exp(-a * t) * (v0 * std::cos(wd * t) - B * std::sin(wd * t));
+      if (v_rel <= -V) return true;
+    }
+    return false;
+  }
+  // The critical speed: the block re-sticks below it and slides on above it (bisection).
+  double critical_speed() const {
+    double lo = 1e-6, hi = 1.0;
+    for (int i = 0; i < 60; ++i) {
+      const double mid = std::sqrt(lo * hi);
+      (resticks(mid) ? lo : hi) = mid;
+    }
+    return std::sqrt(lo * hi);
+  }
+};
+
+// Stick-slip needs a drive slow enough for the slip's oscillation to bring the block back to
+// rest: with damping ζ there is a critical speed V_c (with none, every speed sticks again, the
+// test above). Below V_c the block sticks and slips over and over, above it it breaks away once
+// and never sticks again. This is why a fingertip sliding along a smooth surface under an
+// impedance controller sticks and slips at one contact speed and slides smoothly at another.
+// Checked at 0.8 and 1.25 V_c: the model decides a pair's state from the previous solve, and that
+// one-step lag moves the simulated threshold up a little (measured between 1.05 and 1.2 V_c at
+// 1 ms steps for these three drives).
+TEST(StickSlipFriction, DampedDriveSticksAndSlipsOnlyBelowTheCriticalSpeed) {
+  for (const DampedDrive d : {DampedDrive{0.3, 500.0, 0.1}, DampedDrive{0.3, 500.0, 0.2}, DampedDrive{0.3, 2000.0, 0.15}}) {
+    const double V_c = d.critical_speed();
+    ASSERT_TRUE(d.resticks(0.99 * V_c));
+    ASSERT_FALSE(d.resticks(1.01 * V_c));
+    for (const double ratio : {0.8, 1.25}) {
+      const double V = ratio * V_c;
+      SCOPED_TRACE("k = " + std::to_string(d.k) + " N/m, zeta " + std::to_string(d.zeta) + ", V = " +
+                   std::to_string(ratio) + " V_c");
+      const SpringRun run = run_spring_block(d.N, d.k, V, 1.5, 1e-3, d.c());
+      const Cycles cy = cycles(run);
+      std::printf("[ damped drive ] k %.0f N/m zeta %.2f: V_c %.2f mm/s; at %.2f V_c: %zu breakaways, %zu re-sticks\n",
+                  d.k, d.zeta, V_c * 1e3, ratio, cy.breakaway_s.size(), cy.restick_N.size());
+      if (ratio < 1.0) {
+        EXPECT_GE(cy.restick_N.size(), 4u) << "below the critical speed the block must keep sticking and slipping";
+      } else {
+        EXPECT_EQ(cy.breakaway_s.size(), 1u) << "above the critical speed the block breaks away once";
+        EXPECT_EQ(cy.restick_N.size(), 0u) << "and never sticks again";
+        EXPECT_TRUE(!run.slipping.empty() && run.slipping.back());
+      }
+    }
   }
 }
 
