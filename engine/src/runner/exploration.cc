@@ -12,6 +12,7 @@
 #include "runner/output_files.h"
 #include "runner/run_stats.h"
 #include "runner/sensor_set.h"
+#include "runner/tick.h"
 #include "runner/dynamic_sensor_stats.h"
 #include "runner/slip_truth.h"
 #include "runner/tactile_scoring.h"
@@ -616,19 +617,10 @@ class Explorer {
     }
     return hi - lo >= finger.tip_half_width_m;
   }
+  // The contact lies in the outer 15 % of the pad's half width (its arc, on a round pad).
   bool contact_at_pad_edge(int f) const {
     if (!in_contact_[f] || pad_flush_on_box(f)) return false;
-    const haptex_finger_state& finger = view_.fingers[f];
-    const haptex_pose2 X_WT = kin::tip_pose_W(finger);
-    const Vec2 y_T{-std::sin(X_WT.theta_rad), std::cos(X_WT.theta_rad)};
-    if (finger.tip_shape == HAPTEX_TIP_ROUND && finger.tip_radius_m > 0) {
-      const Vec2 a = to_vec(kin::tip_arc_centre_W(finger));
-      const Vec2 d = sub(p_WC_[f], a);
-      const double along = std::asin(std::clamp(dot(d, y_T) / finger.tip_radius_m, -1.0, 1.0));
-      const double edge = std::asin(std::min(1.0, finger.tip_half_width_m / finger.tip_radius_m));
-      return std::abs(along) > 0.85 * edge;
-    }
-    return std::abs(dot(sub(p_WC_[f], Vec2{X_WT.x_m, X_WT.y_m}), y_T)) > 0.85 * finger.tip_half_width_m;
+    return std::abs(pad_position(f)) > 0.85;
   }
 
   // Contact angle of finger f around the model, in the object (model) frame.
@@ -1199,29 +1191,12 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
       task.V_WO_target = {0, 0, 0};
     }
 
-    // ---- 3. controller
-    commands = haptex_commands{};
-    const std::string step_error = controller.step(&input, &commands);
-    if (!step_error.empty()) {
-      status = "failed";
-      reason = step_error;
-      break;
-    }
-    // ---- 4. physics
-    const StepReport report = world.step(commands);
-    if (!report.ok) {
-      status = "failed";
-      reason = report.reason;
-      break;
-    }
-
-    // Step 1 of the next tick: sensors read the state this step produced (so the row logged
-    // below holds the state and its measurements together).
+    // ---- 3. controller, 4. physics, and step 1 of the next tick: the sensors on the new state
     {
-      const std::string sense_error = sensors.sense(view);
-      if (!sense_error.empty()) {
+      std::string tick_error = control_step_and_sense(controller, input, commands, world, sensors);
+      if (!tick_error.empty()) {
         status = "failed";
-        reason = sense_error;
+        reason = std::move(tick_error);
         break;
       }
       // their channels, once, for what reads them below (the object model, the dynamic-sensor

@@ -8,6 +8,7 @@
 #include "runner/output_files.h"
 #include "runner/run_stats.h"
 #include "runner/sensor_set.h"
+#include "runner/tick.h"
 #include "world/world.h"
 
 #include <nlohmann/json.hpp>
@@ -204,28 +205,11 @@ TrialSummary run_trial(const ExperimentConfig& config, const PluginRegistry& reg
       reason = "interrupted by signal";
       break;
     }
-    // 1–2. no sensors or phase logic in this trial type yet.
-    // 3. controller
-    commands = haptex_commands{};
-    const std::string step_error = controller.step(&input, &commands);
-    if (!step_error.empty()) {
+    // no phase logic in this trial type: controller, physics, then the sensors on its new state
+    std::string tick_error = control_step_and_sense(controller, input, commands, world, sensors);
+    if (!tick_error.empty()) {
       status = "failed";
-      reason = step_error;
-      break;
-    }
-    // 4. physics
-    const StepReport report = world.step(commands);
-    if (!report.ok) {
-      status = "failed";
-      reason = report.reason;
-      break;
-    }
-    // Step 1 of the next tick: sensors read the state this step produced (so the row logged
-    // below holds the state and its measurements together).
-    const std::string sense_error = sensors.sense(view);
-    if (!sense_error.empty()) {
-      status = "failed";
-      reason = sense_error;
+      reason = std::move(tick_error);
       break;
     }
 
