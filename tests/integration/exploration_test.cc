@@ -2,10 +2,12 @@
 // turns the ball a full revolution through cycles driven by measured events, logs every
 // transition with its reason, and reports the exploration metrics.
 #include "support/csv.h"
+#include "support/damped_stick_slip.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -99,6 +101,44 @@ TEST(Exploration, BallTurnsAFullRevolutionWithoutLosingTheGrasp) {
   const Table t = read_csv(dir + "/timeseries.csv");
   for (const char* hop : {"controller_left_hop", "controller_right_hop"})
     for (double v : t.column(hop)) ASSERT_EQ(v, 0.0) << hop;
+}
+
+// A fingertip sliding over a smooth surface sticks and slips only below the critical speed of
+// its drive. The moving tip is pulled along the surface by the controller's tangential spring
+// (300 N/m) and damped (0.5 N·s/m) as the planner moves its target at the contact speed, and it
+// presses with 0.3 N. With μs − μk = 0.2 the closed form of the damped slip
+// (support/damped_stick_slip.h) puts the critical speed at 14.8–15.8 mm/s for a tip of 5–20 g.
+// On the ball with μk = 0.8 (the ridge ball's coefficients, without the ridge), 20 s each: at
+// 10 mm/s, below it, the world's own stick state shows the sliding flat pad sticking and slipping
+// (measured: 64 onsets); at 25 mm/s, above it, neither pad does, and the detector reports nothing.
+TEST(Exploration, SlidingPadSticksAndSlipsOnlyBelowItsDrivesCriticalSpeed) {
+  double v_c_min = 1e9, v_c_max = 0.0;
+  for (const double tip_mass_kg : {0.005, 0.01, 0.02}) {
+    const double k = 300.0, c = 0.5;
+    const test::DampedDrive drive{0.3, k, c / (2.0 * std::sqrt(k * tip_mass_kg)), tip_mass_kg, 0.2};
+    v_c_min = std::min(v_c_min, drive.critical_speed_m_s());
+    v_c_max = std::max(v_c_max, drive.critical_speed_m_s());
+  }
+  const double slow = 0.010, fast = 0.025;  // m/s
+  ASSERT_LT(slow, v_c_min / 1.3);
+  ASSERT_GT(fast, v_c_max * 1.3);
+  const std::string common = "--set object.friction_kinetic=0.8 --set duration_s=20 "
+                             "--set exploration.planner.params.contact_speed_m_s=";
+  const TrialRun below("paper/ball.yaml", common + "0.010", "speed_below");
+  const TrialRun above("paper/ball.yaml", common + "0.025", "speed_above");
+  ASSERT_EQ(below.result.exit_code, 0) << below.result.output;
+  ASSERT_EQ(above.result.exit_code, 0) << above.result.output;
+  const nlohmann::json b = below.summary(), a = above.summary();
+  EXPECT_EQ(b["status"], "completed") << b.dump(2);
+  EXPECT_EQ(a["status"], "completed") << a.dump(2);
+  EXPECT_GE(b["stick_slip_truth"]["left"]["stick_slip_onsets"].get<int>(), 20) << b["stick_slip_truth"].dump(2);
+  EXPECT_EQ(a["stick_slip_truth"]["left"]["stick_slip_onsets"].get<int>(), 0) << a["stick_slip_truth"].dump(2);
+  EXPECT_EQ(a["stick_slip_truth"]["right"]["stick_slip_onsets"].get<int>(), 0) << a["stick_slip_truth"].dump(2);
+  EXPECT_EQ(a["stick_slip_events"]["left"], 0) << a["stick_slip_events"].dump();
+  EXPECT_EQ(a["stick_slip_events"]["right"], 0) << a["stick_slip_events"].dump();
+  // both pads slid in both runs: the cycle went on
+  EXPECT_GE(b["cycles"].get<int>(), 3);
+  EXPECT_GE(a["cycles"].get<int>(), 3);
 }
 
 // Joint range against object size (the paper's discussion: finger workspaces are the most

@@ -15,6 +15,8 @@
 
 #include "world_test_scenes.h"
 
+#include "support/damped_stick_slip.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -187,42 +189,6 @@ TEST(StickSlipFriction, SpringDrivenBlockHasTheAnalyticPeriodAndDrop) {
   }
 }
 
-// The damped drive's slip, in closed form. Relative to steady sliding (x = V t − μk N / k, drive
-// force μk N), the slip is the free oscillation m y'' + c y' + k y = 0. A slip starts from rest
-// when the drive force k·stretch + c V reaches μs N, so y(0) = −(ξ0 − c V)/k and y'(0) = −V; the
-// block sticks again if its velocity V + y' returns to zero, i.e. y' to −V. With a = ζω and
-// ω_d = ω sqrt(1 − ζ²): y'(t) = e^{−a t} [y'(0) cos ω_d t − (a y'(0) + ω² y(0)) / ω_d sin ω_d t].
-struct DampedDrive {
-  double N, k, zeta, m = kMass_kg;
-  double omega() const { return std::sqrt(k / m); }
-  double c() const { return 2.0 * zeta * std::sqrt(k * m); }
-  double xi0() const { return (kMuS - kMuK) * N; }
-  // Whether the block, broken away at drive speed V, sticks again within two damped periods (the
-  // velocity's first trough after the start lies within one).
-  bool resticks(double V) const {
-    const double w = omega(), a = zeta * w, wd = w * std::sqrt(1.0 - zeta * zeta);
-    const double y0 = -(xi0() - c() * V) / k, v0 = -V;
-    const double B = (a * v0 + w * w * y0) / wd;
-    const double t_end = 2.0 * 2.0 * kPi / wd;
-    constexpr int kSamples = 20000;
-    for (int i = 1; i <= kSamples; ++i) {
-      const double t = t_end * i / kSamples;
-      const double v_rel = std::exp(-a * t) * (v0 * std::cos(wd * t) - B * std::sin(wd * t));
-      if (v_rel <= -V) return true;
-    }
-    return false;
-  }
-  // The critical speed: the block re-sticks below it and slides on above it (bisection).
-  double critical_speed() const {
-    double lo = 1e-6, hi = 1.0;
-    for (int i = 0; i < 60; ++i) {
-      const double mid = std::sqrt(lo * hi);
-      (resticks(mid) ? lo : hi) = mid;
-    }
-    return std::sqrt(lo * hi);
-  }
-};
-
 // Stick-slip needs a drive slow enough for the slip's oscillation to bring the block back to
 // rest: with damping ζ there is a critical speed V_c (with none, every speed sticks again, the
 // test above). Below V_c the block sticks and slips over and over, above it it breaks away once
@@ -232,18 +198,20 @@ struct DampedDrive {
 // one-step lag moves the simulated threshold up a little (measured between 1.05 and 1.2 V_c at
 // 1 ms steps for these three drives).
 TEST(StickSlipFriction, DampedDriveSticksAndSlipsOnlyBelowTheCriticalSpeed) {
-  for (const DampedDrive d : {DampedDrive{0.3, 500.0, 0.1}, DampedDrive{0.3, 500.0, 0.2}, DampedDrive{0.3, 2000.0, 0.15}}) {
-    const double V_c = d.critical_speed();
+  using test::DampedDrive;
+  for (const DampedDrive d : {DampedDrive{0.3, 500.0, 0.1, kMass_kg, kMuS - kMuK}, DampedDrive{0.3, 500.0, 0.2, kMass_kg, kMuS - kMuK},
+                              DampedDrive{0.3, 2000.0, 0.15, kMass_kg, kMuS - kMuK}}) {
+    const double V_c = d.critical_speed_m_s();
     ASSERT_TRUE(d.resticks(0.99 * V_c));
     ASSERT_FALSE(d.resticks(1.01 * V_c));
     for (const double ratio : {0.8, 1.25}) {
       const double V = ratio * V_c;
-      SCOPED_TRACE("k = " + std::to_string(d.k) + " N/m, zeta " + std::to_string(d.zeta) + ", V = " +
+      SCOPED_TRACE("k = " + std::to_string(d.k_N_m) + " N/m, zeta " + std::to_string(d.zeta) + ", V = " +
                    std::to_string(ratio) + " V_c");
-      const SpringRun run = run_spring_block(d.N, d.k, V, 1.5, 1e-3, d.c());
+      const SpringRun run = run_spring_block(d.normal_N, d.k_N_m, V, 1.5, 1e-3, d.c_N_s_m());
       const Cycles cy = cycles(run);
       std::printf("[ damped drive ] k %.0f N/m zeta %.2f: V_c %.2f mm/s; at %.2f V_c: %zu breakaways, %zu re-sticks\n",
-                  d.k, d.zeta, V_c * 1e3, ratio, cy.breakaway_s.size(), cy.restick_N.size());
+                  d.k_N_m, d.zeta, V_c * 1e3, ratio, cy.breakaway_s.size(), cy.restick_N.size());
       if (ratio < 1.0) {
         EXPECT_GE(cy.restick_N.size(), 4u) << "below the critical speed the block must keep sticking and slipping";
       } else {
