@@ -2,7 +2,7 @@
 // turns the ball a full revolution through cycles driven by measured events, logs every
 // transition with its reason, and reports the exploration metrics.
 #include "support/csv.h"
-#include "support/damped_stick_slip.h"
+#include "support/stick_slip_oracle.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -107,7 +107,7 @@ TEST(Exploration, BallTurnsAFullRevolutionWithoutLosingTheGrasp) {
 // its drive. The moving tip is pulled along the surface by the controller's tangential spring
 // (300 N/m) and damped (0.5 N·s/m) as the planner moves its target at the contact speed, and it
 // presses with 0.3 N. With μs − μk = 0.2 the closed form of the damped slip
-// (support/damped_stick_slip.h) puts the critical speed at 14.8–15.8 mm/s for a tip of 5–20 g.
+// (support/stick_slip_oracle.h) puts the critical speed at 14.8–15.8 mm/s for a tip of 5–20 g.
 // On the ball with μk = 0.8 (the ridge ball's coefficients, without the ridge), 20 s each: at
 // 10 mm/s, below it, the world's own stick state shows the sliding flat pad sticking and slipping
 // (measured: 64 onsets); at 25 mm/s, above it, neither pad does, and the detector reports nothing.

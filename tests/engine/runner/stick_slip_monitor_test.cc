@@ -5,6 +5,8 @@
 // losing contact give none.
 #include "runner/stick_slip_monitor.h"
 
+#include "support/stick_slip_oracle.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,25 +21,8 @@ namespace {
 constexpr double kDt = 1e-3;
 constexpr double kPi = 3.14159265358979323846;
 
-struct Oracle {
-  double m_kg, k_N_m, V_m_s, dmu, N = 0.3, mu_s = 1.0;
-  double omega() const { return std::sqrt(k_N_m / m_kg); }
-  double xi0() const { return dmu * N; }
-  double t_stick() const { return 2.0 * xi0() / (k_N_m * V_m_s); }
-  double t_slip() const { return (kPi + 2.0 * std::atan(k_N_m * V_m_s / (omega() * xi0()))) / omega(); }
-  double period() const { return t_stick() + t_slip(); }
-  double f_max() const { return mu_s * N; }
-  double f_min() const { return (2.0 * (mu_s - dmu) - mu_s) * N; }
-};
-
-// Linear rise while sticking, half-cosine fall while slipping.
-double sawtooth_N(const Oracle& o, double t) {
-  const double T = o.period(), ts = o.t_stick();
-  const double phase = std::fmod(t, T);
-  if (phase < ts) return o.f_min() + (o.f_max() - o.f_min()) * phase / ts;
-  const double x = (phase - ts) / o.t_slip();
-  return o.f_min() + (o.f_max() - o.f_min()) * 0.5 * (1.0 + std::cos(kPi * x));
-}
+using Oracle = test::SpringDrivenStickSlip;
+using test::sawtooth_N;
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -46,7 +31,7 @@ double median(std::vector<double> v) {
 
 TEST(StickSlipMonitor, OneEventPerSlipWithTheOraclesDropFrequencyAndInterval) {
   for (const Oracle& o : {Oracle{0.02, 500, 0.005, 0.2}, Oracle{0.02, 500, 0.010, 0.2}}) {
-    SCOPED_TRACE("T = " + std::to_string(o.period()));
+    SCOPED_TRACE("T = " + std::to_string(o.period_s()));
     StickSlipMonitor monitor;
     std::mt19937_64 rng(11);
     std::normal_distribution<double> noise(0.0, 0.02);
@@ -59,30 +44,30 @@ TEST(StickSlipMonitor, OneEventPerSlipWithTheOraclesDropFrequencyAndInterval) {
         if (e.time_s >= warmup) events.push_back(e);
       EXPECT_TRUE(monitor.update(t, 1, 0.1 + noise(rng), 0.3 + noise(rng)).empty());  // right: steady
     }
-    const double expected = (duration - warmup) / o.period();
+    const double expected = (duration - warmup) / o.period_s();
     EXPECT_GE(static_cast<double>(events.size()), expected - 1.5);
     EXPECT_LE(static_cast<double>(events.size()), expected + 1.0);
     std::vector<double> drops, dmus, freqs, intervals;
     for (const StickSlipEvent& e : events) {
       EXPECT_EQ(e.finger, 0);
       EXPECT_GE(e.reported_time_s, e.time_s);
-      EXPECT_LE(e.reported_time_s - e.time_s, o.t_slip() + 0.03);
+      EXPECT_LE(e.reported_time_s - e.time_s, o.t_slip_s() + 0.03);
       EXPECT_NEAR(e.normal_N, o.N, 0.02);
       drops.push_back(e.drop_N);
       dmus.push_back(e.mu_difference);
       freqs.push_back(e.frequency_Hz);
       intervals.push_back(e.interval_s);
     }
-    const double true_drop = -(o.f_max() - o.f_min());  // −2(μs − μk)N = −0.12 N
+    const double true_drop = -(o.f_max_N() - o.f_min_N());  // −2(μs − μk)N = −0.12 N
     std::printf("[ monitor ] T %.1f ms: %zu events (expected %.1f), median dF %.4f N (%.4f), dmu %.3f (%.3f), "
                 "f %.2f Hz (%.2f), interval %.1f ms\n",
-                o.period() * 1e3, events.size(), expected, median(drops), true_drop, median(dmus), o.dmu,
-                median(freqs), 1.0 / o.period(), median(intervals) * 1e3);
+                o.period_s() * 1e3, events.size(), expected, median(drops), true_drop, median(dmus), o.mu_difference,
+                median(freqs), 1.0 / o.period_s(), median(intervals) * 1e3);
     // the detector's 30 Hz smoothing reads these drops ~12 % low (stick_slip.hpp)
     EXPECT_NEAR(median(drops), true_drop, 0.20 * std::abs(true_drop));
-    EXPECT_NEAR(median(dmus), o.dmu, 0.20 * o.dmu);
-    EXPECT_NEAR(median(freqs), 1.0 / o.period(), 1.0 / 0.512 + 1e-9);  // one bin
-    EXPECT_NEAR(median(intervals), o.period(), 2e-3);
+    EXPECT_NEAR(median(dmus), o.mu_difference, 0.20 * o.mu_difference);
+    EXPECT_NEAR(median(freqs), 1.0 / o.period_s(), 1.0 / 0.512 + 1e-9);  // one bin
+    EXPECT_NEAR(median(intervals), o.period_s(), 2e-3);
     EXPECT_EQ(monitor.events(1), 0);
   }
 }

@@ -4,6 +4,8 @@
 // f = 1/T and is low for noise.
 #include <haptex/stick_slip.hpp>
 
+#include "support/stick_slip_oracle.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,35 +21,17 @@ constexpr double kDt = 1e-3;
 constexpr double kNoise_N = 0.02;
 
 // §5.1: tangential stiffness k, mass m, normal force N, drive speed V, μ_s − μ_k = dmu.
-struct Oracle {
-  double m_kg, k_N_m, V_m_s, dmu, N = 0.3, mu_s = 1.0;
-  double omega_n() const { return std::sqrt(k_N_m / m_kg); }
-  double xi0() const { return dmu * N; }
-  double t_stick() const { return 2.0 * xi0() / (k_N_m * V_m_s); }
-  double t_slip() const { return (kPi + 2.0 * std::atan(k_N_m * V_m_s / (omega_n() * xi0()))) / omega_n(); }
-  double period() const { return t_stick() + t_slip(); }
-  double f_max() const { return mu_s * N; }
-  double f_min() const { return (2.0 * (mu_s - dmu) - mu_s) * N; }
-};
-
-// Saw-tooth with the oracle's peak, trough, stick and slip times: a linear rise while sticking and
-// a half-cosine fall while slipping.
-double sawtooth_N(const Oracle& o, double t) {
-  const double T = o.period(), ts = o.t_stick();
-  const double phase = std::fmod(t, T);
-  if (phase < ts) return o.f_min() + (o.f_max() - o.f_min()) * phase / ts;
-  const double x = (phase - ts) / o.t_slip();
-  return o.f_min() + (o.f_max() - o.f_min()) * 0.5 * (1.0 + std::cos(kPi * x));
-}
+using Oracle = test::SpringDrivenStickSlip;
+using test::sawtooth_N;
 
 TEST(StickSlipOracle, PeriodsMatchTheScienceTable) {
-  EXPECT_NEAR((Oracle{0.02, 500, 0.005, 0.2}.period()), 0.0711, 0.0001);
-  EXPECT_NEAR((Oracle{0.02, 500, 0.010, 0.2}.period()), 0.0500, 0.0001);
-  EXPECT_NEAR((Oracle{0.02, 2000, 0.005, 0.2}.period()), 0.0250, 0.0001);
-  EXPECT_NEAR((Oracle{0.005, 500, 0.005, 0.1}.period()), 0.0356, 0.0001);
+  EXPECT_NEAR((Oracle{0.02, 500, 0.005, 0.2}.period_s()), 0.0711, 0.0001);
+  EXPECT_NEAR((Oracle{0.02, 500, 0.010, 0.2}.period_s()), 0.0500, 0.0001);
+  EXPECT_NEAR((Oracle{0.02, 2000, 0.005, 0.2}.period_s()), 0.0250, 0.0001);
+  EXPECT_NEAR((Oracle{0.005, 500, 0.005, 0.1}.period_s()), 0.0356, 0.0001);
   const Oracle o{0.02, 500, 0.005, 0.2};
-  EXPECT_NEAR(o.f_max(), 0.30, 1e-12);
-  EXPECT_NEAR(o.f_min(), 0.18, 1e-12);
+  EXPECT_NEAR(o.f_max_N(), 0.30, 1e-12);
+  EXPECT_NEAR(o.f_min_N(), 0.18, 1e-12);
 }
 
 TEST(ForceDrop, DetectorStateIsFixedSize) {
@@ -83,18 +67,18 @@ TEST(ForceDrop, FiresOncePerSlipAndMeasuresTheDrop) {
     }
     // slips whose detection falls after the warm-up: one per period (the default smoothing misses
     // about 1 in 10 of the short slips of the T = 25 ms case, and never detects one slip twice)
-    const double expected = (duration - warmup) / o.period();
-    const bool short_slip = o.t_slip() < 0.02;
-    EXPECT_LE(static_cast<double>(fired_after_warmup), expected + 1.0) << "T = " << o.period();
-    EXPECT_GE(static_cast<double>(fired_after_warmup), (short_slip ? 0.85 : 1.0) * expected - 1.0) << "T = " << o.period();
+    const double expected = (duration - warmup) / o.period_s();
+    const bool short_slip = o.t_slip_s() < 0.02;
+    EXPECT_LE(static_cast<double>(fired_after_warmup), expected + 1.0) << "T = " << o.period_s();
+    EXPECT_GE(static_cast<double>(fired_after_warmup), (short_slip ? 0.85 : 1.0) * expected - 1.0) << "T = " << o.period_s();
     const double mean_drop = drop_sum / static_cast<double>(drops_measured);
-    const double true_drop = -(o.f_max() - o.f_min());  // −0.12 N = −2(μ_s − μ_k)N
+    const double true_drop = -(o.f_max_N() - o.f_min_N());  // −0.12 N = −2(μ_s − μ_k)N
     std::printf("[ drop ] T = %.1f ms (t_slip %.1f ms): %ld detections, mean dF = %.4f N (true %.4f)\n",
-                o.period() * 1e3, o.t_slip() * 1e3, fired_after_warmup, mean_drop, true_drop);
+                o.period_s() * 1e3, o.t_slip_s() * 1e3, fired_after_warmup, mean_drop, true_drop);
     // the 30 Hz smoothing shrinks the drops: within 15 % for t_slip = 23 ms, 45 % for 13 ms
     const double tolerance = short_slip ? 0.45 : 0.15;
-    EXPECT_NEAR(mean_drop, true_drop, tolerance * std::abs(true_drop)) << "T = " << o.period();
-    EXPECT_NEAR(friction_difference_from_drop(mean_drop, o.N), o.dmu, tolerance * o.dmu);
+    EXPECT_NEAR(mean_drop, true_drop, tolerance * std::abs(true_drop)) << "T = " << o.period_s();
+    EXPECT_NEAR(friction_difference_from_drop(mean_drop, o.N), o.mu_difference, tolerance * o.mu_difference);
   }
 }
 
@@ -136,7 +120,7 @@ TEST(SpectralIndex, PeaksAtTheStickSlipFrequency) {
     for (size_t i = 0; i < x.size(); ++i) x[i] = sawtooth_N(o, 0.3 + static_cast<double>(i) * kDt) + noise(rng);
     const SpectralIndex s = spectral_index(x.data(), 500, kDt);
     ASSERT_GT(s.bins, 0);
-    EXPECT_NEAR(s.peak_Hz, 1.0 / o.period(), 2.0) << "bin spacing 2 Hz";
+    EXPECT_NEAR(s.peak_Hz, 1.0 / o.period_s(), 2.0) << "bin spacing 2 Hz";
     EXPECT_GT(s.index, 100.0);
   }
 }

@@ -15,7 +15,7 @@
 
 #include "world_test_scenes.h"
 
-#include "support/damped_stick_slip.h"
+#include "support/stick_slip_oracle.h"
 
 #include <gtest/gtest.h>
 
@@ -28,7 +28,7 @@ namespace haptex {
 namespace {
 
 constexpr double kMass_kg = 0.02;
-constexpr double kMuS = 1.0, kMuK = 0.8;
+constexpr double kMuS = 1.0, kMuK = 0.8, kDmu = kMuS - kMuK;
 
 // A 40 x 10 mm box of 20 g resting on a wide palm (its bottom face on y = 0), fingers far away.
 SceneConfig block_on_palm(double gravity_x, double gravity_y) {
@@ -95,15 +95,7 @@ SpringRun run_spring_block(double normal_N, double k_N_m, double V_m_s, double d
   return run;
 }
 
-struct Oracle {
-  double N, k, V, m = kMass_kg;
-  double omega() const { return std::sqrt(k / m); }
-  double xi0() const { return (kMuS - kMuK) * N; }
-  double t_stick() const { return 2.0 * xi0() / (k * V); }
-  double t_slip() const { return (kPi + 2.0 * std::atan(k * V / (omega() * xi0()))) / omega(); }
-  double period() const { return t_stick() + t_slip(); }
-  double swing() const { return std::hypot(xi0(), k * V / omega()); }  // slip amplitude of the spring force
-};
+using Oracle = test::SpringDrivenStickSlip;
 
 // Breakaways (stick -> slip) and re-sticks, with the spring force of the tick whose solve decided
 // them (the pair state after tick i is decided from tick i − 1's solve: saturated at μs, or
@@ -150,13 +142,13 @@ TEST(StickSlipFriction, SpringDrivenBlockHasTheAnalyticPeriodAndDrop) {
     double dt_s;
   };
   // SCIENCE §5.1 table: m = 20 g, N = 0.3 N, μs − μk = 0.2
-  for (const Case& c : {Case{{0.3, 500.0, 0.005}, 1e-3}, Case{{0.3, 500.0, 0.010}, 1e-3},
-                        Case{{0.3, 2000.0, 0.005}, 1e-3}, Case{{0.3, 500.0, 0.005}, 2.5e-4},
-                        Case{{0.3, 2000.0, 0.005}, 2.5e-4}}) {
+  for (const Case& c : {Case{{kMass_kg, 500.0, 0.005, kDmu}, 1e-3}, Case{{kMass_kg, 500.0, 0.010, kDmu}, 1e-3},
+                        Case{{kMass_kg, 2000.0, 0.005, kDmu}, 1e-3}, Case{{kMass_kg, 500.0, 0.005, kDmu}, 2.5e-4},
+                        Case{{kMass_kg, 2000.0, 0.005, kDmu}, 2.5e-4}}) {
     const Oracle& o = c.o;
-    SCOPED_TRACE("k = " + std::to_string(o.k) + " N/m, V = " + std::to_string(o.V) + " m/s, dt " +
+    SCOPED_TRACE("k = " + std::to_string(o.k_N_m) + " N/m, V = " + std::to_string(o.V_m_s) + " m/s, dt " +
                  std::to_string(c.dt_s) + " s");
-    const SpringRun run = run_spring_block(o.N, o.k, o.V, 1.6, c.dt_s);
+    const SpringRun run = run_spring_block(o.N, o.k_N_m, o.V_m_s, 1.6, c.dt_s);
     const Cycles cy = cycles(run);
     ASSERT_GE(cy.breakaway_s.size(), 8u);
     ASSERT_GE(cy.restick_N.size(), 7u);
@@ -166,26 +158,26 @@ TEST(StickSlipFriction, SpringDrivenBlockHasTheAnalyticPeriodAndDrop) {
     const double peak = mean(cy.breakaway_N, 1), trough = mean(cy.restick_N, 1);
     const double drop = peak - trough;
     const double swing = 0.5 * (mean(cy.max_N, 1) - mean(cy.min_N, 1));
-    const double dt = run.dt_s, rise = o.k * o.V * dt;  // drive force increase per tick
+    const double dt = run.dt_s, rise = o.k_N_m * o.V_m_s * dt;  // drive force increase per tick
     std::printf("[ stick-slip ] k %.0f N/m V %.0f mm/s dt %.2f ms: period %.2f ms (analytic %.2f), slip %.1f ms "
                 "(%.1f), breakaway %.4f N (%.4f), re-stick %.4f N (%.4f), drop %.4f N (%.4f), swing %.4f N "
                 "(%.4f)\n",
-                o.k, o.V * 1e3, dt * 1e3, period * 1e3, o.period() * 1e3, mean(cy.slip_s, 1) * 1e3,
-                o.t_slip() * 1e3, peak, kMuS * o.N, trough, (2.0 * kMuK - kMuS) * o.N, drop, 2.0 * o.xi0(), swing,
-                o.swing());
+                o.k_N_m, o.V_m_s * 1e3, dt * 1e3, period * 1e3, o.period_s() * 1e3, mean(cy.slip_s, 1) * 1e3,
+                o.t_slip_s() * 1e3, peak, kMuS * o.N, trough, (2.0 * kMuK - kMuS) * o.N, drop, 2.0 * o.xi0_N(), swing,
+                o.swing_N());
     // SCIENCE §5.1: period and drop within 10 %
-    EXPECT_NEAR(period, o.period(), 0.10 * o.period());
-    EXPECT_NEAR(drop, 2.0 * o.xi0(), 0.10 * 2.0 * o.xi0());
+    EXPECT_NEAR(period, o.period_s(), 0.10 * o.period_s());
+    EXPECT_NEAR(drop, 2.0 * o.xi0_N(), 0.10 * 2.0 * o.xi0_N());
     // tighter, what the discretisation explains: the period within [−1, +2] ticks (tick
     // quantisation of the cycle plus the one-step lag), the breakaway force within one tick's
     // rise of the drive above μs N, the re-stick force within two ticks' rise, the slip swing
     // within 5 % plus one tick's rise
-    EXPECT_GE(period, o.period() - dt);
-    EXPECT_LE(period, o.period() + 2.0 * dt + 1e-9);
+    EXPECT_GE(period, o.period_s() - dt);
+    EXPECT_LE(period, o.period_s() + 2.0 * dt + 1e-9);
     EXPECT_GE(peak, kMuS * o.N - 1e-9);
     EXPECT_LE(peak, kMuS * o.N + 1.01 * rise);
     EXPECT_NEAR(trough, (2.0 * kMuK - kMuS) * o.N, 2.0 * rise);
-    EXPECT_NEAR(swing, o.swing(), 0.05 * o.swing() + rise);
+    EXPECT_NEAR(swing, o.swing_N(), 0.05 * o.swing_N() + rise);
   }
 }
 
