@@ -29,6 +29,21 @@
 
 namespace haptex::tactile {
 
+// The pad's skin and sub-grid from a plugin's parameters (rows, cols, pitch_m, skin_depth_m,
+// winkler_stiffness_Pa_m, subsamples, kernel_radius_m), the part of ArrayConfig every skin
+// sensor on the pad declares; the measurement fields keep their defaults.
+inline ArrayConfig pad_skin_config(const plugin::Params& p) {
+  ArrayConfig c;
+  c.rows = static_cast<int>(p.integer("rows"));
+  c.cols = static_cast<int>(p.integer("cols"));
+  c.pitch_m = p.number("pitch_m");
+  c.skin_depth_m = p.number("skin_depth_m");
+  c.winkler_stiffness_Pa_m = p.number("winkler_stiffness_Pa_m");
+  c.subsamples = static_cast<int>(p.integer("subsamples"));
+  c.kernel_radius_m = p.number("kernel_radius_m");
+  return c;
+}
+
 class PadContact {
  public:
   // Rays longer than this count as missing the object.

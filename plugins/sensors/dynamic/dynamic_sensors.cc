@@ -52,7 +52,7 @@ struct Patch {
 class DynamicSensors : public haptex::plugin::Sensor {
  public:
   explicit DynamicSensors(const haptex::plugin::Params& p)
-      : config_(make_config(p)),
+      : config_(tac::pad_skin_config(p)),
         pad_half_depth_m_(p.number("pad_half_depth_m")),
         film_{p.number("stress_rate_u_m"), p.number("stress_rate_v_m"), p.number("stress_rate_size_m")},
         accelerometer_{p.number("accelerometer_u_m"), p.number("accelerometer_v_m"), p.number("accelerometer_size_m")},
@@ -130,18 +130,6 @@ class DynamicSensors : public haptex::plugin::Sensor {
     dyn::SkinAccelerationChain accelerometer;
     double previous_tangential_N = 0.0;  // |tangential force| on the pad at the last tick
   };
-
-  static tac::ArrayConfig make_config(const haptex::plugin::Params& p) {
-    tac::ArrayConfig c;
-    c.rows = static_cast<int>(p.integer("rows"));
-    c.cols = static_cast<int>(p.integer("cols"));
-    c.pitch_m = p.number("pitch_m");
-    c.skin_depth_m = p.number("skin_depth_m");
-    c.winkler_stiffness_Pa_m = p.number("winkler_stiffness_Pa_m");
-    c.subsamples = static_cast<int>(p.integer("subsamples"));
-    c.kernel_radius_m = p.number("kernel_radius_m");
-    return c;
-  }
 
   // The sub-grid cells whose centres lie in the patch; at least the one nearest its centre.
   static std::vector<int> patch_cells(const tac::ArrayModel& model, const Patch& patch, const char* what) {

@@ -94,15 +94,8 @@ class TactileArraySensor : public haptex::plugin::Sensor {
   }
 
   static tac::ArrayConfig make_config(const haptex::plugin::Params& p) {
-    tac::ArrayConfig c;
-    c.rows = static_cast<int>(p.integer("rows"));
-    c.cols = static_cast<int>(p.integer("cols"));
-    c.pitch_m = p.number("pitch_m");
+    tac::ArrayConfig c = tac::pad_skin_config(p);  // the pad's skin and sub-grid; then the image's fields
     c.element_fill = p.number("element_fill");
-    c.skin_depth_m = p.number("skin_depth_m");
-    c.winkler_stiffness_Pa_m = p.number("winkler_stiffness_Pa_m");
-    c.subsamples = static_cast<int>(p.integer("subsamples"));
-    c.kernel_radius_m = p.number("kernel_radius_m");
     c.gain = p.number("gain");
     c.noise_Pa = p.number("noise_Pa");
     c.saturation_Pa = p.number("saturation_Pa");
