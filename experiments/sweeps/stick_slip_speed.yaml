@@ -3,7 +3,7 @@
 # the moving contact over the surface, under three holding forces. The sliding pad's drive (the
 # controller's 300 N/m tangential spring with 0.5 N s/m of damping, a tip of 5-20 g, 0.3 N
 # normal force) sticks and slips only below a critical speed: the closed form of the damped slip
-# puts it at about 16 mm/s (tests/engine/world/stick_slip_friction_test.cc checks the friction
+# puts it at 16-18 mm/s (tests/engine/world/stick_slip_friction_test.cc checks the friction
 # model against it). The metrics count the world's true stick-slip onsets per pad and the
 # detector's events. 9 x 3 = 27 points, about 30 s on two cores.
 #

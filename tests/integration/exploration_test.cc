@@ -9,8 +9,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <sstream>
+#include <string>
 
 namespace haptex::test {
 namespace {
@@ -107,27 +109,39 @@ TEST(Exploration, BallTurnsAFullRevolutionWithoutLosingTheGrasp) {
 // its drive. The moving tip is pulled along the surface by the controller's tangential spring
 // (300 N/m) and damped (0.5 N·s/m) as the planner moves its target at the contact speed, and it
 // presses with 0.3 N. With μs − μk = 0.2 the closed form of the damped slip
-// (support/stick_slip_oracle.h) puts the critical speed at 14.8–15.8 mm/s for a tip of 5–20 g.
+// (support/stick_slip_oracle.h) puts the critical speed at 16.4–17.6 mm/s for a tip of 5–20 g
+// (the drive's numbers are read back from the run's config.resolved.yaml).
 // On the ball with μk = 0.8 (the ridge ball's coefficients, without the ridge), 20 s each: at
 // 10 mm/s, below it, the world's own stick state shows the sliding flat pad sticking and slipping
 // (measured: 64 onsets); at 25 mm/s, above it, neither pad does, and the detector reports nothing.
 TEST(Exploration, SlidingPadSticksAndSlipsOnlyBelowItsDrivesCriticalSpeed) {
-  double v_c_min = 1e9, v_c_max = 0.0;
-  for (const double tip_mass_kg : {0.005, 0.01, 0.02}) {
-    const double k = 300.0, c = 0.5;
-    const test::DampedDrive drive{0.3, k, c / (2.0 * std::sqrt(k * tip_mass_kg)), tip_mass_kg, 0.2};
-    v_c_min = std::min(v_c_min, drive.critical_speed_m_s());
-    v_c_max = std::max(v_c_max, drive.critical_speed_m_s());
-  }
   const double slow = 0.010, fast = 0.025;  // m/s
-  ASSERT_LT(slow, v_c_min / 1.3);
-  ASSERT_GT(fast, v_c_max * 1.3);
   const std::string common = "--set object.friction_kinetic=0.8 --set duration_s=20 "
                              "--set exploration.planner.params.contact_speed_m_s=";
   const TrialRun below("paper/ball.yaml", common + "0.010", "speed_below");
   const TrialRun above("paper/ball.yaml", common + "0.025", "speed_above");
   ASSERT_EQ(below.result.exit_code, 0) << below.result.output;
   ASSERT_EQ(above.result.exit_code, 0) << above.result.output;
+  // the drive as the run resolved it (the controller's defaults, the exploration's press), so
+  // the oracle follows them if they change
+  const std::string resolved = read_file(below.dir + "/config.resolved.yaml");
+  auto resolved_number = [&resolved](const std::string& key) {
+    const size_t at = resolved.find(key + ": ");
+    EXPECT_NE(at, std::string::npos) << key << " in config.resolved.yaml";
+    return at == std::string::npos ? std::nan("") : std::stod(resolved.substr(at + key.size() + 2));
+  };
+  const double k = resolved_number("tangential_stiffness_N_m"), c = resolved_number("cartesian_damping_N_s_m");
+  const double press_N = resolved_number("normal_force_N");
+  double v_c_min = 1e9, v_c_max = 0.0;
+  for (const double tip_mass_kg : {0.005, 0.01, 0.02}) {
+    const test::DampedDrive drive{press_N, k, c / (2.0 * std::sqrt(k * tip_mass_kg)), tip_mass_kg, 0.2};
+    v_c_min = std::min(v_c_min, drive.critical_speed_m_s());
+    v_c_max = std::max(v_c_max, drive.critical_speed_m_s());
+  }
+  std::printf("[ critical speed ] k %.0f N/m, c %.2f N s/m, press %.2f N: V_c %.1f-%.1f mm/s\n", k, c, press_N,
+              v_c_min * 1e3, v_c_max * 1e3);
+  ASSERT_LT(slow, v_c_min / 1.3);
+  ASSERT_GT(fast, v_c_max * 1.3);
   const nlohmann::json b = below.summary(), a = above.summary();
   EXPECT_EQ(b["status"], "completed") << b.dump(2);
   EXPECT_EQ(a["status"], "completed") << a.dump(2);
