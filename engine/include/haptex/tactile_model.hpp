@@ -629,11 +629,15 @@ class ArrayModel {
   // gap above cutoff_m (so that a ray need not be traced to its end: ray_gap_m's cutoff). Each
   // cell is evaluated once, or again when the search later needs its exact value. Seeds are cells
   // at or near the contact (out-of-grid seeds are clamped; seeds beyond the first kMaxSeeds are
-  // ignored). Allocation free.
+  // ignored). The first threshold of the search comes from the last solve's indentation (a
+  // contact changes little from one tick to the next); that saves gap evaluations and changes
+  // the solution only by round-off (the Newton iteration starts elsewhere). Allocation free.
   template <class GapFn>
   ContactSolution solve(GapFn&& gap, double normal_force_N, const GridPoint* seeds, int num_seeds) {
     clear();
     ContactSolution s;
+    const double warm_indentation_m = warm_indentation_m_;
+    warm_indentation_m_ = kNaN;  // set again below by a solve that finds the contact
     if (!(normal_force_N > 0.0) || num_seeds <= 0) return s;
     num_seeds = std::min(num_seeds, kMaxSeeds);
     // descend from every seed to a local minimum of the gap (8-neighbours, exact gaps)
@@ -676,8 +680,14 @@ class ArrayModel {
     // flood fill over {g <= tau}, growing tau until the candidates can carry F_n
     const double unit = c_.winkler_stiffness_Pa_m * h_ * h_;  // N per metre of compression per cell
     const double target = normal_force_N / unit;              // Σ max(0, δ − g) needed (m)
-    double tau =
-        g_min + 1.25 * std::sqrt(normal_force_N / (kPi * c_.winkler_stiffness_Pa_m * kReferenceRadius_m));
+    // first threshold: a little above the last solve's indentation, scaled as a Hertzian contact's
+    // (δ ∝ √F), which the search then need not grow on a contact that changes slowly; else the
+    // indentation of a sphere of kReferenceRadius_m, with margin. Only the work depends on it.
+    const double first_excess_m =
+        std::isfinite(warm_indentation_m)
+            ? kWarmMargin * warm_indentation_m * std::sqrt(normal_force_N / warm_force_N_)
+            : 1.25 * std::sqrt(normal_force_N / (kPi * c_.winkler_stiffness_Pa_m * kReferenceRadius_m));
+    double tau = g_min + first_excess_m;
     num_candidates_ = 0;
     int head = 0, tail = 0;
     auto admit = [&](int idx) {
@@ -752,6 +762,8 @@ class ArrayModel {
       delta -= excess / count;
     }
     finish(s, delta, g_min, it);
+    warm_indentation_m_ = s.indentation_m > 0.0 ? s.indentation_m : kNaN;
+    warm_force_N_ = normal_force_N;
     return s;
   }
 
@@ -833,8 +845,8 @@ class ArrayModel {
   }
 
   // ---- step 4: noise-free image (Pa at the sensing depth, mean over each element's box)
-  // image must hold rows·cols values.
-  void render(double* image_Pa) const {
+  // image must hold rows·cols values. Returns the image's largest value, or 0 if none is above 0.
+  double render(double* image_Pa) const {
     // accumulate into an image padded on every side by the reach of the margin's cells (no
     // clipping in the inner loops), then copy its interior out
     const int span = 2 * ke_ + 1;
@@ -861,8 +873,15 @@ class ArrayModel {
             for (int c = 0; c < span; ++c) out[c] += f * t[c];
       }
     }
-    for (int r = 0; r < c_.rows; ++r)
-      for (int c = 0; c < c_.cols; ++c) image_Pa[r * c_.cols + c] = work[(r + pad_) * wcols + (c + pad_)];
+    double peak_Pa = 0.0;
+    for (int r = 0; r < c_.rows; ++r) {
+      for (int c = 0; c < c_.cols; ++c) {
+        const double p = work[(r + pad_) * wcols + (c + pad_)];
+        image_Pa[r * c_.cols + c] = p;
+        peak_Pa = std::max(peak_Pa, p);
+      }
+    }
+    return peak_Pa;
   }
 
   // ---- step 5: measurement. `normal()` returns a standard normal draw; it is called once per
@@ -976,8 +995,11 @@ class ArrayModel {
     double sw = 0.0, su = 0.0, sv = 0.0, suu = 0.0, svv = 0.0;
     for (int r = 0; r < c_.rows; ++r) {
       for (int c = 0; c < c_.cols; ++c) {
-        const double p = image_Pa[r * c_.cols + c] - floor;
-        if (!(p > 0.0)) continue;
+        // weight p − T above the floor, 0 below it (and for NaN): branch-free, since noise makes
+        // the pattern unpredictable; a zero term adds nothing, so the sums are those of the
+        // elements above the floor, bit for bit
+        const double d = image_Pa[r * c_.cols + c] - floor;
+        const double p = d > 0.0 ? d : 0.0;
         const double u = element_u_[static_cast<size_t>(c)], v = element_v_[static_cast<size_t>(r)];
         sw += p;
         su += p * u;
@@ -1008,8 +1030,11 @@ class ArrayModel {
     double sw = 0.0, su = 0.0, sv = 0.0, suu = 0.0, svv = 0.0;
     for (int r = 0; r < c_.rows; ++r) {
       for (int c = 0; c < c_.cols; ++c) {
-        const double p = image_Pa[r * c_.cols + c] - floor;
-        if (!(p > 0.0)) continue;
+        // weight p − T above the floor, 0 below it (and for NaN): branch-free, since noise makes
+        // the pattern unpredictable; a zero term adds nothing, so the sums are those of the
+        // elements above the floor, bit for bit
+        const double d = image_Pa[r * c_.cols + c] - floor;
+        const double p = d > 0.0 ? d : 0.0;
         const double u = element_u_[static_cast<size_t>(c)], v = element_v_[static_cast<size_t>(r)];
         sw += p;
         su += p * u;
@@ -1032,6 +1057,8 @@ class ArrayModel {
   // Curvature radius used for the first guess of the compression depth (only a starting point:
   // the search grows it until the load is carried).
   static constexpr double kReferenceRadius_m = 0.02;
+  // The warm start's first threshold: this times the last indentation (scaled to the new force).
+  static constexpr double kWarmMargin = 1.05;
 
  public:
   static constexpr int kMaxSeeds = 64;
@@ -1222,6 +1249,9 @@ class ArrayModel {
   std::vector<double> kernel_;
   std::vector<double> table_;
   mutable std::vector<double> work_;  // render()'s accumulator (scratch, sized at construction)
+  // the last solve's indentation (m; NaN: none) and force (N), for the next solve's first threshold
+  double warm_indentation_m_ = kNaN;
+  double warm_force_N_ = 0.0;
   mutable std::vector<double> noise_;  // measure()'s draws (scratch, one per element)
   std::vector<double> grid_u_, grid_v_;
   std::vector<int> coarse_u_, phase_u_, coarse_v_, phase_v_;

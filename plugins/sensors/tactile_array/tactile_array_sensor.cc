@@ -112,7 +112,7 @@ class TactileArraySensor : public haptex::plugin::Sensor {
 
     const tac::ArrayModel& model = tip.contact.model();
     const int ne = model.elements();
-    model.render(frame.pressure_true_Pa);
+    const double true_peak = model.render(frame.pressure_true_Pa);
     const haptex_rng& rng = input.rng;
     if (rng.normal_fill != nullptr)  // (a host without the batch call: one normal() per draw)
       model.measure_batch(frame.pressure_true_Pa, frame.pressure_Pa,
@@ -123,9 +123,6 @@ class TactileArraySensor : public haptex::plugin::Sensor {
     const size_t tail = sizeof(double) * static_cast<size_t>(HAPTEX_MAX_TACTILE_ELEMENTS - ne);
     std::memcpy(frame.pressure_Pa + ne, nan_block_.data(), tail);
     std::memcpy(frame.pressure_true_Pa + ne, nan_block_.data(), tail);
-
-    double true_peak = 0.0;
-    for (int i = 0; i < ne; ++i) true_peak = std::max(true_peak, frame.pressure_true_Pa[i]);
     const tac::ArrayModel::Estimates est = model.estimate(frame.pressure_Pa, peak_fit_);  // one pass
     const tac::Centroid& centre = est.centroid;
     const tac::ImageShape& shape = est.shape;

@@ -100,6 +100,48 @@ TEST(ArrayImage, OffCentreSphereContactsLocaliseToBetterThanATenthOfAMillimetre)
   }
 }
 
+// The search starts from the last solve's indentation (scaled to the new force). That must change
+// only the work: along a sliding, loading and unloading contact, a jump to another shape and a
+// lost contact, every warm solve gives what a model with no history gives, to round-off; and a
+// contact that stays put needs fewer gap evaluations than from cold.
+TEST(ArrayImage, WarmStartFromTheLastSolveChangesOnlyTheWork) {
+  ArrayModel warm(noise_free(3));
+  struct Step {
+    double u0_m, force_N, R_m;
+  };
+  const Step steps[] = {{0.0, 0.3, kBall_m},    {0.0, 0.3, kBall_m},   {0.2e-3, 0.35, kBall_m},
+                        {0.5e-3, 0.6, kBall_m}, {0.6e-3, 0.05, kBall_m}, {0.6e-3, 0.0, kBall_m},
+                        {-1e-3, 0.3, kBall_m},  {-1e-3, 0.3, 0.004},    {-1e-3, 0.3, 0.2}};
+  for (const Step& st : steps) {
+    SCOPED_TRACE("u0 " + std::to_string(st.u0_m) + " F " + std::to_string(st.force_N) + " R " + std::to_string(st.R_m));
+    ArrayModel cold(noise_free(3));
+    const ParaboloidGap gap_warm{&warm, st.R_m, st.u0_m, 0.0, -2e-4};
+    const ParaboloidGap gap_cold{&cold, st.R_m, st.u0_m, 0.0, -2e-4};
+    const GridPoint seed = warm.nearest_cell(st.u0_m, 0.0);
+    const ContactSolution a = warm.solve(gap_warm, st.force_N, &seed, 1);
+    const ContactSolution b = cold.solve(gap_cold, st.force_N, &seed, 1);
+    ASSERT_EQ(a.status, b.status);
+    if (b.status != ContactSolution::Status::ok) continue;
+    EXPECT_NEAR(a.approach_m, b.approach_m, 1e-12 * std::abs(b.approach_m) + 1e-18);
+    EXPECT_EQ(a.loaded_cells, b.loaded_cells);
+    EXPECT_NEAR(a.force_N, st.force_N, 1e-12);
+    std::vector<double> ia(64), ib(64);
+    warm.render(ia.data());
+    cold.render(ib.data());
+    for (int i = 0; i < 64; ++i) EXPECT_NEAR(ia[static_cast<size_t>(i)], ib[static_cast<size_t>(i)], 1e-6);
+  }
+  // the same contact again: the search need not grow past the loaded cells' neighbours
+  ArrayModel cold(noise_free(3));
+  const ParaboloidGap gap_warm{&warm, kBall_m, 0.3e-3, 0.0, -2e-4};
+  const ParaboloidGap gap_cold{&cold, kBall_m, 0.3e-3, 0.0, -2e-4};
+  const GridPoint seed = warm.nearest_cell(0.3e-3, 0.0);
+  warm.solve(gap_warm, kForce_N, &seed, 1);
+  const ContactSolution again = warm.solve(gap_warm, kForce_N, &seed, 1);
+  const ContactSolution first = cold.solve(gap_cold, kForce_N, &seed, 1);
+  EXPECT_LT(again.evaluated_cells, 0.8 * first.evaluated_cells)
+      << again.evaluated_cells << " warm vs " << first.evaluated_cells << " cold";
+}
+
 TEST(ArrayImage, SearchFromSeedsMatchesTheBruteForceSolve) {
   ArrayModel model(noise_free(4));
   ArrayModel reference(noise_free(4));
