@@ -114,14 +114,22 @@ TEST(Exploration, BallTurnsAFullRevolutionWithoutLosingTheGrasp) {
 // On the ball with μk = 0.8 (the ridge ball's coefficients, without the ridge), 20 s each: at
 // 10 mm/s, below it, the world's own stick state shows the sliding flat pad sticking and slipping
 // (measured: 64 onsets); at 25 mm/s, above it, neither pad does, and the detector reports nothing.
+// The slides that stick and slip are the flat pad's re-centring on its contact (the contact stays
+// put on the ball while the pad slides under it, at the contact speed): with the contact still
+// going round at 10 mm/s but the re-centring at 40 mm/s (exploration.pad_recentre_speed_m_s),
+// above the critical speed, no slide sticks and slips either (measured: 0 onsets).
 TEST(Exploration, SlidingPadSticksAndSlipsOnlyBelowItsDrivesCriticalSpeed) {
   const double slow = 0.010, fast = 0.025;  // m/s
   const std::string common = "--set object.friction_kinetic=0.8 --set duration_s=20 "
                              "--set exploration.planner.params.contact_speed_m_s=";
   const TrialRun below("paper/ball.yaml", common + "0.010", "speed_below");
   const TrialRun above("paper/ball.yaml", common + "0.025", "speed_above");
+  const double recentre = 0.040;  // m/s
+  const TrialRun recentred("paper/ball.yaml", common + "0.010 --set exploration.pad_recentre_speed_m_s=0.040",
+                           "recentre_above");
   ASSERT_EQ(below.result.exit_code, 0) << below.result.output;
   ASSERT_EQ(above.result.exit_code, 0) << above.result.output;
+  ASSERT_EQ(recentred.result.exit_code, 0) << recentred.result.output;
   // the drive as the run resolved it (the controller's defaults, the exploration's press), so
   // the oracle follows them if they change
   const std::string resolved = read_file(below.dir + "/config.resolved.yaml");
@@ -142,6 +150,7 @@ TEST(Exploration, SlidingPadSticksAndSlipsOnlyBelowItsDrivesCriticalSpeed) {
               v_c_min * 1e3, v_c_max * 1e3);
   ASSERT_LT(slow, v_c_min / 1.3);
   ASSERT_GT(fast, v_c_max * 1.3);
+  ASSERT_GT(recentre, v_c_max * 1.3);
   const nlohmann::json b = below.summary(), a = above.summary();
   EXPECT_EQ(b["status"], "completed") << b.dump(2);
   EXPECT_EQ(a["status"], "completed") << a.dump(2);
@@ -150,9 +159,18 @@ TEST(Exploration, SlidingPadSticksAndSlipsOnlyBelowItsDrivesCriticalSpeed) {
   EXPECT_EQ(a["stick_slip_truth"]["right"]["stick_slip_onsets"].get<int>(), 0) << a["stick_slip_truth"].dump(2);
   EXPECT_EQ(a["stick_slip_events"]["left"], 0) << a["stick_slip_events"].dump();
   EXPECT_EQ(a["stick_slip_events"]["right"], 0) << a["stick_slip_events"].dump();
-  // both pads slid in both runs: the cycle went on
+  const nlohmann::json r = recentred.summary();
+  EXPECT_EQ(r["status"], "completed") << r.dump(2);
+  EXPECT_EQ(r["stick_slip_truth"]["left"]["stick_slip_onsets"].get<int>(), 0) << r["stick_slip_truth"].dump(2);
+  EXPECT_EQ(r["stick_slip_truth"]["right"]["stick_slip_onsets"].get<int>(), 0) << r["stick_slip_truth"].dump(2);
+  EXPECT_EQ(r["stick_slip_events"]["left"], 0) << r["stick_slip_events"].dump();
+  EXPECT_EQ(r["stick_slip_events"]["right"], 0) << r["stick_slip_events"].dump();
+  // the flat pad still slid (from rest) in every phase it moved in
+  EXPECT_GE(r["stick_slip_truth"]["left"]["slides_from_rest"].get<int>(), 3) << r["stick_slip_truth"].dump(2);
+  // both pads slid in every run: the cycle went on
   EXPECT_GE(b["cycles"].get<int>(), 3);
   EXPECT_GE(a["cycles"].get<int>(), 3);
+  EXPECT_GE(r["cycles"].get<int>(), 3);
 }
 
 // Joint range against object size (the paper's discussion: finger workspaces are the most

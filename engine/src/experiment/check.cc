@@ -337,6 +337,7 @@ void Checker::exploration(const std::string& path, const ExplorationConfig& e) {
   range(path + ".max_phase1_rotation_deg", e.max_phase1_rotation_deg, open_closed(0.0, 180.0), "deg");
   range(path + ".return_overshoot_deg", e.return_overshoot_deg, closed(0.0, 90.0), "deg");
   range(path + ".contact_travel_deg", e.contact_travel_deg, open_closed(0.0, 180.0), "deg");
+  range(path + ".pad_recentre_speed_m_s", e.pad_recentre_speed_m_s, closed(0.0, 1.0), "m/s");
   range(path + ".normal_force_N", e.normal_force_N, open_closed(0.0, 5.0), "N");
   range(path + ".hold_force_N", e.hold_force_N, open_closed(0.0, 5.0), "N");
   range(path + ".internal_force_N", e.internal_force_N, open_closed(0.0, 5.0), "N");

@@ -98,6 +98,9 @@ struct ExplorationConfig {
                                           // the rotation); [0, 90]
   double contact_travel_deg = 40.0;       // phases 2/3: how far the moving contact goes around
                                           // the model; (0, 180]
+  double pad_recentre_speed_m_s = 0.0;    // phases 2/3: how fast a moving flat pad slides back to
+                                          // centre itself on its contact (m/s; 0: at the planner's
+                                          // contact speed); [0, 1]
   double normal_force_N = 0.3;            // moving finger's normal force; (0, 5]
   double hold_force_N = 0.3;              // holding finger's force (phases 2/3); (0, 5]
   double internal_force_N = 0.6;          // phase-1 internal grasp force; (0, 5]

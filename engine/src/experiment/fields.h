@@ -296,6 +296,7 @@ void visit_fields(V& v, ExplorationConfig& s) {
   v("max_phase1_rotation_deg", s.max_phase1_rotation_deg);
   v("return_overshoot_deg", s.return_overshoot_deg);
   v("contact_travel_deg", s.contact_travel_deg);
+  v("pad_recentre_speed_m_s", s.pad_recentre_speed_m_s);
   v("normal_force_N", s.normal_force_N);
   v("hold_force_N", s.hold_force_N);
   v("internal_force_N", s.internal_force_N);

@@ -1108,9 +1108,13 @@ TrialSummary run_exploration_trial(const ExperimentConfig& config, const PluginR
           move_pad_offset_m = dot(sub(x.p_WC_[mf], Vec2{X_WT.x_m, X_WT.y_m}),
                                   Vec2{-std::sin(X_WT.theta_rad), std::cos(X_WT.theta_rad)});
         }
-        const double travel_m = std::max(std::abs(plan.final_contact_angle_O_rad - move_start_angle_O) * x.R_,
-                                         std::abs(move_pad_offset_m));
-        move_duration_s = plan.contact_speed_m_s > 0 ? travel_m / plan.contact_speed_m_s : 0.0;
+        // the contact goes round the model at the planner's speed; a flat pad re-centres itself
+        // on the contact at pad_recentre_speed_m_s (the contact speed when 0), whichever takes longer
+        const double travel_m = std::abs(plan.final_contact_angle_O_rad - move_start_angle_O) * x.R_;
+        const double recentre_speed = ex.pad_recentre_speed_m_s > 0 ? ex.pad_recentre_speed_m_s : plan.contact_speed_m_s;
+        move_duration_s = plan.contact_speed_m_s > 0
+                              ? std::max(travel_m / plan.contact_speed_m_s, std::abs(move_pad_offset_m) / recentre_speed)
+                              : 0.0;
       }
       predicted_margin_rad = x.predicted_final_margin(out.phase, plan.object_rotation_rad, plan.final_contact_angle_O_rad);
       events.write(event_json(view, "phase_start",
