@@ -54,5 +54,9 @@ exploration:
   stop_after_rotation_deg: 360
   normal_force_N: 0.3
   hold_force_N: 0.6            # holder–palm squeeze: keeps the ball on the palm against the mover
+  # The flat pad re-centres itself on its contact at 40 mm/s, above the critical speed (about
+  # 16 mm/s): at the 10 mm/s contact speed those slides stick and slip all over the smooth ball
+  # (README, "The ridge, as in Fig. 4").
+  pad_recentre_speed_m_s: 0.04
 output:
   timeseries_every_ticks: 10

@@ -12,9 +12,11 @@ experiment: ../paper/ball.yaml
 base_seed: 1
 repeats: 1
 axes:
-  # the object (and the experiment's name): the plain ball, the ball with the ridge (mu_k 0.8)
-  - keys: [object.file, object.friction_kinetic, name]
-    values: [["../../objects/ball.yaml", 1.0, paper_ball], ["../../objects/ball_ridge.yaml", 0.8, paper_ball_ridge]]
+  # the object (and the experiment's name): the plain ball, the ball with the ridge (mu_k 0.8,
+  # its flat pad re-centring at 40 mm/s as in paper/ball_ridge.yaml)
+  - keys: [object.file, object.friction_kinetic, exploration.pad_recentre_speed_m_s, name]
+    values: [["../../objects/ball.yaml", 1.0, 0.0, paper_ball],
+             ["../../objects/ball_ridge.yaml", 0.8, 0.04, paper_ball_ridge]]
   - {key: exploration.hold_force_N, values: [0.5, 0.6, 0.7]}
   - {key: object.mass_kg, values: [0.055, 0.06, 0.065]}
 metrics: [object_rotation_deg, coverage.either, cycles, bypass_count, grasp_lost_events,

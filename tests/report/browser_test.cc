@@ -166,11 +166,12 @@ TEST_F(BrowserTest, AnEllipseModelIsDrawnAsItsOutline) {
 // every true slip onset of events.jsonl is drawn on the tangential-force plot (the self-test
 // counts them against the data), and the events table explains the true ones. The run is
 // ball_ridge_dynamic.yaml (the same physics, with the dynamic skin sensors), so the page also
-// plots their stress rate and skin acceleration.
+// plots their stress rate and skin acceleration; its flat pad re-centres at the contact speed
+// here, below the critical speed, so that it sticks and slips on the smooth ball.
 TEST_F(BrowserTest, StickSlipIsMarkedOnTheTangentialForcePlot) {
   const std::string run = dir_ + "/run";
   const test::CommandResult r = run_command(quote(kHaptex) + " run " + quote(kSource + "/experiments/paper/ball_ridge_dynamic.yaml") +
-                                            " --set duration_s=7 --out " + quote(run));
+                                            " --set duration_s=7 --set exploration.pad_recentre_speed_m_s=0 --out " + quote(run));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   size_t detected = 0, onsets = 0;
   std::istringstream events(read_file(run + "/events.jsonl"));

@@ -18,10 +18,11 @@
 //    estimate once usable (the planner's μ before), and for 20 ms after (stick-slip alternates
 //    sliding and sticking ticks); and while it lies within 3 mm of a feature the estimate found
 //    (there the object is not the circle the formula assumes). Measured: the paper ball, 3–6° of
-//    drift over one revolution (robustness ensemble); the ridge run, 1° at the end (it was 29°
+//    drift over one revolution (robustness ensemble); the ridge run, 0.25° after 20 s (it was 29°
 //    while a flat holder sliding at μk = 0.8 < 0.9 · the planner's μ = 1 went unnoticed). It still
-//    fails where the exploration goes back and forth over the ridge for a minute (hold force
-//    0.5 N in the ensemble: 100–111° off at the end), the ball pivoting on its ridge on the palm.
+//    fails where the ridge rolls round under the palm or the exploration goes back and forth over
+//    it (the ridge run's end: 9°; the robustness ensemble: 10–21°), the ball pivoting on its ridge
+//    on the palm.
 //  - position: the runner's centre estimate, except while the palm holds, when it comes from the
 //    palm alone once the object is known to be round (the palm's normal is exact; a holding pad
 //    resting on a ridge's flank put the centre 3–5 mm off), else from the palm and the holding
