@@ -529,6 +529,7 @@ TEST(ExplorationSection, IsReadAndRoundTrips) {
       "  stop_after_rotation_deg: 720\n"
       "  max_phase1_rotation_deg: 45\n"
       "  contact_travel_deg: 30\n"
+      "  pad_recentre_speed_m_s: 0.04\n"
       "  normal_force_N: 0.4\n"
       "  hold_force_N: 0.7\n"
       "  internal_force_N: 0.8\n"
@@ -554,6 +555,7 @@ TEST(ExplorationSection, IsReadAndRoundTrips) {
   EXPECT_EQ(e.stop_after_rotation_deg, 720.0);
   EXPECT_EQ(e.max_phase1_rotation_deg, 45.0);
   EXPECT_EQ(e.contact_travel_deg, 30.0);
+  EXPECT_EQ(e.pad_recentre_speed_m_s, 0.04);
   EXPECT_EQ(e.normal_force_N, 0.4);
   EXPECT_EQ(e.hold_force_N, 0.7);
   EXPECT_EQ(e.internal_force_N, 0.8);
@@ -563,6 +565,7 @@ TEST(ExplorationSection, IsReadAndRoundTrips) {
   const ExperimentConfig again = load_experiment_from_string(text, "x.yaml");
   EXPECT_EQ(resolved_yaml(again), text);
   EXPECT_EQ(again.exploration.planner.params.at("contact_speed_m_s").value, "0.02");
+  EXPECT_EQ(again.exploration.pad_recentre_speed_m_s, 0.04);
 }
 
 TEST(ExperimentErrors, TactileFormatIsNpyOrCsv) {
@@ -583,6 +586,8 @@ TEST(ExplorationSection, UnknownKeysAndRangesAreLocated) {
   EXPECT_THAT(problems("seed: 1\nexploration: {object_model: {shape: bar}, normal_force_N: 0}\n"),
               ElementsAre(HasSubstr("exploration.object_model.shape: 'bar' is not a planner model; allowed: sphere, disc, box, ellipse"),
                           HasSubstr("exploration.normal_force_N: 0 is out of range; allowed (0, 5] N")));
+  EXPECT_THAT(problems("seed: 1\nexploration:\n  pad_recentre_speed_m_s: -0.01\n"),
+              ElementsAre("x.yaml:3:27: exploration.pad_recentre_speed_m_s: -0.01 is out of range; allowed [0, 1] m/s"));
   // a box model needs a positive size (its pose is tracked from the contacts on its faces)
   EXPECT_THAT(problems("seed: 1\nexploration: {object_model: {shape: box, size_m: [0, 0.04]}}\n"),
               ElementsAre(HasSubstr("exploration.object_model.size_m[0]: 0 is out of range; allowed (0, 0.4] m")));
